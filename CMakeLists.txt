@@ -1,0 +1,28 @@
+# shadelab: a step-by-step OpenGL tutorial on lighting and shading.
+# Every chapter is one executable linked against the shared framework in common/.
+cmake_minimum_required(VERSION 3.20)
+project(shadelab VERSION 0.1 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(SHADELAB_WERROR "Treat compiler warnings as errors" OFF)
+option(SHADELAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(Dependencies)
+include(Warnings)
+include(Glad)
+include(Chapter)
+
+set(SHADELAB_CHAPTERS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/chapters)
+
+enable_testing()
+add_subdirectory(common)
+add_subdirectory(chapters)
+add_subdirectory(tests)

@@ -1,0 +1,40 @@
+# shadelab_add_chapter(DESCRIPTION "..." SOURCES main.cpp [LESSON file.cpp...] [USES NN_name...])
+#
+# Called from chapters/NN_name/CMakeLists.txt. Creates the executable NN_name (in build/bin) and,
+# when the chapter's lesson includes C++ that later chapters reuse, a library lesson_NN_name.
+# USES names earlier chapters whose lesson libraries this one builds on.
+function(shadelab_add_chapter)
+  cmake_parse_arguments(ARG "" "DESCRIPTION" "SOURCES;LESSON;USES" ${ARGN})
+  get_filename_component(name ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+  if(NOT name MATCHES "^[0-9][0-9]_[a-z_]+$")
+    message(FATAL_ERROR "Chapter folder '${name}' must be named NN_lower_case_name")
+  endif()
+  if(NOT ARG_DESCRIPTION)
+    message(FATAL_ERROR "Chapter ${name} needs a one-line DESCRIPTION")
+  endif()
+
+  set(uses)
+  foreach(dep IN LISTS ARG_USES)
+    list(APPEND uses lesson_${dep})
+  endforeach()
+
+  if(ARG_LESSON)
+    add_library(lesson_${name} STATIC ${ARG_LESSON})
+    target_include_directories(lesson_${name} PUBLIC ${SHADELAB_CHAPTERS_DIR})
+    target_link_libraries(lesson_${name} PUBLIC shadelab_common ${uses}
+                                         PRIVATE shadelab_warnings)
+    set(uses lesson_${name})
+  endif()
+
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE shadelab_common ${uses} shadelab_warnings)
+  target_include_directories(${name} PRIVATE ${SHADELAB_CHAPTERS_DIR})
+  target_compile_definitions(${name} PRIVATE
+    SHADELAB_CHAPTER_NAME="${name}"
+    SHADELAB_CHAPTER_DESCRIPTION="${ARG_DESCRIPTION}"
+    SHADELAB_CHAPTER_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    SHADELAB_CHAPTERS_DIR="${SHADELAB_CHAPTERS_DIR}")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+  set_property(GLOBAL APPEND PROPERTY SHADELAB_CHAPTERS ${name})
+endfunction()
