@@ -2,7 +2,7 @@
 add_library(shadelab_warnings INTERFACE)
 target_compile_options(shadelab_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wnon-virtual-dtor
-  -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion
+  -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wdouble-promotion
   -Wformat=2 -Wimplicit-fallthrough)
 if(SHADELAB_WERROR)
   target_compile_options(shadelab_warnings INTERFACE -Werror)

@@ -5,11 +5,13 @@ add_library(shadelab_common STATIC
   context.cpp context_osmesa.cpp context_egl.cpp
   window.cpp
   render_target.cpp
-  image.cpp
+  image.cpp image_compare.cpp
   shader_source.cpp shader_program.cpp shader_library.cpp
   mesh_data.cpp primitives.cpp obj_loader.cpp gpu_mesh.cpp
   transform.cpp camera.cpp
   options.cpp view.cpp scene.cpp
+  draw_objects.cpp
+  subprocess.cpp
   command_line.cpp control_panel.cpp app.cpp
   ${IMGUI_OPENGL3_BACKEND})
 target_include_directories(shadelab_common PUBLIC ${PROJECT_SOURCE_DIR})

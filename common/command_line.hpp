@@ -9,7 +9,7 @@
 
 namespace shadelab {
 
-constexpr int kMaxImageSide = 16384;
+constexpr int kMaxImageSide = 8192;  // a 8192x8192 float image is already 1 GiB
 
 struct Settings {
   std::filesystem::path view;        // --view; empty: the chapter's views/default.json

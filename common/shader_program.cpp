@@ -50,7 +50,7 @@ GLuint compile(GLenum stage, const ShaderSource& source) {
   if (ok == GL_FALSE) {
     const std::string log = info_log(shader, false);
     glDeleteShader(shader);
-    throw Error("shader compilation failed:\n" + explain_shader_log(log, source));
+    throw Error(explain_shader_log(log, source));
   }
   return shader;
 }
@@ -63,7 +63,7 @@ std::string explain_shader_log(const std::string& log, const ShaderSource& sourc
   static const std::regex nvidia(R"(^\s*(\d+)\((\d+)\)\s*:\s*(.*)$)");
   std::istringstream lines(log);
   std::string line;
-  std::string out;
+  std::string out;  // first line: the first message with its file and line, for one-line reports
   while (std::getline(lines, line)) {
     if (line.empty()) continue;
     std::smatch match;
@@ -80,7 +80,8 @@ std::string explain_shader_log(const std::string& log, const ShaderSource& sourc
     }
     out += line + "\n";
   }
-  return out;
+  if (!out.empty() && out.back() == '\n') out.pop_back();
+  return out.empty() ? "the shader compiler failed without a message" : out;
 }
 
 ShaderProgram::ShaderProgram(const ShaderSource& vertex, const ShaderSource& fragment) {

@@ -1,1 +1,86 @@
-# tests: filled in below
+# Tests, in four kinds, each labelled with its chapter so `ctest -L 02_smooth_normals` runs one
+# chapter's tests:
+#   unit       doctest checks of the framework's and the lessons' math
+#   golden     every view of every chapter against its committed golden PNG (llvmpipe), and again
+#              on softpipe, a different rasterizer (label softpipe)
+#   mismatch   one-step-wrong shaders that must FAIL the golden comparison
+#   errors     bad input must give a one-line message and the right exit code
+# plus the window path under Xvfb and a float-target (PFM) smoke render per chapter.
+set(GOLDEN_DIR ${CMAKE_CURRENT_SOURCE_DIR}/golden)
+set(TEST_OUTPUT ${CMAKE_BINARY_DIR}/test-output)
+
+add_executable(golden_check golden_check.cpp)
+target_link_libraries(golden_check PRIVATE shadelab_common CLI11::CLI11 shadelab_warnings)
+add_executable(image_check image_check.cpp)
+target_link_libraries(image_check PRIVATE shadelab_common CLI11::CLI11 shadelab_warnings)
+
+get_property(chapters GLOBAL PROPERTY SHADELAB_CHAPTERS)
+
+# --- unit tests ----------------------------------------------------------------------------
+include(doctest)
+file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(unit_tests ${unit_sources})
+set(lesson_libraries)
+foreach(chapter IN LISTS chapters)
+  if(TARGET lesson_${chapter})
+    list(APPEND lesson_libraries lesson_${chapter})
+  endif()
+endforeach()
+target_link_libraries(unit_tests PRIVATE doctest_main shadelab_common ${lesson_libraries}
+                                         shadelab_warnings)
+target_compile_definitions(unit_tests PRIVATE
+  SHADELAB_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
+  SHADELAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_library(doctest_main STATIC unit_main/doctest_main.cpp)
+target_link_libraries(doctest_main PUBLIC doctest::doctest)
+# Each TEST_SUITE name (a chapter's name, or "framework") becomes a CTest label.
+doctest_discover_tests(unit_tests ADD_LABELS 1 PROPERTIES LABELS "unit")
+
+# --- golden images ------------------------------------------------------------------------------
+foreach(chapter IN LISTS chapters)
+  file(GLOB views CONFIGURE_DEPENDS ${SHADELAB_CHAPTERS_DIR}/${chapter}/views/*.json)
+  foreach(view IN LISTS views)
+    get_filename_component(name ${view} NAME_WE)
+    set(args --exe $<TARGET_FILE:${chapter}> --view ${view} --golden ${GOLDEN_DIR}/${chapter}/${name}.png)
+    add_test(NAME golden/${chapter}/${name}
+             COMMAND golden_check ${args} --out ${TEST_OUTPUT}/golden/${chapter})
+    set_tests_properties(golden/${chapter}/${name} PROPERTIES LABELS "${chapter};golden")
+    add_test(NAME softpipe/${chapter}/${name}
+             COMMAND golden_check ${args} --out ${TEST_OUTPUT}/softpipe/${chapter})
+    set_tests_properties(softpipe/${chapter}/${name} PROPERTIES LABELS "${chapter};softpipe"
+                         ENVIRONMENT "GALLIUM_DRIVER=softpipe")
+  endforeach()
+  # A float render of the chapter's default view: no NaN or Inf anywhere (label smoke, which the
+  # sanitizer preset also runs).
+  add_test(NAME smoke/${chapter}
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${chapter}> -DIMAGE_CHECK=$<TARGET_FILE:image_check>
+                   -DOUT=${TEST_OUTPUT}/smoke/${chapter}.pfm -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_render.cmake)
+  set_tests_properties(smoke/${chapter} PROPERTIES LABELS "${chapter};smoke")
+endforeach()
+
+# --- one-step-wrong shaders must fail the comparison ---------------------------------------------
+# shadelab_expect_mismatch(NAME CHAPTER VIEW FILE FIND REPLACE)
+function(shadelab_expect_mismatch name chapter view file find replace)
+  add_test(NAME mismatch/${chapter}/${name}
+           COMMAND golden_check --exe $<TARGET_FILE:${chapter}>
+                   --chapter-dir ${SHADELAB_CHAPTERS_DIR}/${chapter}
+                   --view ${SHADELAB_CHAPTERS_DIR}/${chapter}/views/${view}.json
+                   --golden ${GOLDEN_DIR}/${chapter}/${view}.png
+                   --out ${TEST_OUTPUT}/mismatch/${chapter}/${name}
+                   --mutate ${file} --find ${find} --replace ${replace} --expect-mismatch)
+  set_tests_properties(mismatch/${chapter}/${name} PROPERTIES LABELS "${chapter};mismatch")
+endfunction()
+include(${CMAKE_CURRENT_SOURCE_DIR}/mismatches.cmake)
+
+# --- bad input: a clear one-line message and the documented exit code ----------------------------
+include(${CMAKE_CURRENT_SOURCE_DIR}/errors.cmake)
+
+# --- the window path, under Xvfb ---------------------------------------------------------------------
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME window/01_flat_normals
+           COMMAND ${CMAKE_COMMAND} -DXVFB_RUN=${XVFB_RUN} -DEXE=$<TARGET_FILE:01_flat_normals>
+                   -DIMAGE_CHECK=$<TARGET_FILE:image_check> -DOUT=${TEST_OUTPUT}/window
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/window_test.cmake)
+  set_tests_properties(window/01_flat_normals PROPERTIES LABELS "01_flat_normals;window")
+endif()

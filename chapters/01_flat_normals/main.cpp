@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "01_flat_normals/face_normals.hpp"
-#include "common/gpu_mesh.hpp"
+#include "common/draw_objects.hpp"
 #include "common/lesson.hpp"
 
 namespace {
@@ -24,13 +24,8 @@ class FlatNormals final : public shadelab::Lesson {
 
   void draw(const shadelab::Frame& frame) override {
     program_->use();
-    program_->set("u_view_projection", frame.projection * frame.view);
     program_->set("u_show_normals", frame.options.is("output", "normals") ? 1 : 0);
-    for (std::size_t i = 0; i < meshes_.size(); ++i) {
-      program_->set("u_model", frame.scene.objects[i].model);
-      program_->set("u_surface_color", frame.scene.objects[i].spec.color);
-      meshes_[i].draw();
-    }
+    shadelab::draw_objects(*program_, frame, meshes_);
   }
 
  private:

@@ -1,0 +1,49 @@
+// Chapter 03: the normal matrix. Rotation and uniform scale carry normals correctly through the
+// model matrix's 3x3 part; a non-uniform scale does not, and the inverse-transpose fixes it.
+#include <vector>
+
+#include "02_smooth_normals/vertex_normals.hpp"
+#include "03_inverse_transpose/normal_matrix.hpp"
+#include "common/draw_objects.hpp"
+#include "common/lesson.hpp"
+
+namespace {
+
+class InverseTranspose final : public shadelab::Lesson {
+ public:
+  void declare(shadelab::OptionSet& options) override {
+    options.add_choice("normal_matrix", {"inverse_transpose", "model"},
+                       "inverse_transpose: correct; model: mat3(model), wrong under a "
+                       "non-uniform scale");
+    options.add_choice("output", {"shaded", "normals"},
+                       "shaded: a fixed light; normals: the normal as a colour (debug view)");
+  }
+
+  void setup(shadelab::ShaderLibrary& shaders, const shadelab::Scene& scene) override {
+    program_ = &shaders.program({"world_normals.vert", "02_smooth_normals/smooth.frag", {}});
+    for (const shadelab::SceneObject& object : scene.objects) {
+      meshes_.emplace_back(lesson::with_normals(object.geometry));
+      // Once per object, not per vertex or per frame: the model matrix does not change.
+      normal_matrices_.push_back(lesson::normal_matrix(object.model));
+    }
+  }
+
+  void draw(const shadelab::Frame& frame) override {
+    const bool wrong = frame.options.is("normal_matrix", "model");
+    program_->use();
+    program_->set("u_show_normals", frame.options.is("output", "normals") ? 1 : 0);
+    shadelab::draw_objects(*program_, frame, meshes_, [&](std::size_t i) {
+      program_->set("u_normal_matrix",
+                    wrong ? glm::mat3(frame.scene.objects[i].model) : normal_matrices_[i]);
+    });
+  }
+
+ private:
+  const shadelab::ShaderProgram* program_ = nullptr;
+  std::vector<shadelab::GpuMesh> meshes_;
+  std::vector<glm::mat3> normal_matrices_;
+};
+
+}  // namespace
+
+SHADELAB_LESSON(InverseTranspose)

@@ -1,0 +1,73 @@
+// image_check: small assertions on images for the tests.
+//   image_check finite IMAGE.pfm          every channel of every pixel is a finite number
+//   image_check region SHOT REFERENCE X   the columns from X on match (the window's scene area,
+//                                         right of its control panel) and the rest is not blank
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <iostream>
+
+#include "common/error.hpp"
+#include "common/image_compare.hpp"
+
+using namespace shadelab;
+
+namespace {
+
+Image columns_from(const Image& image, int first) {
+  Image part(image.width - first, image.height);
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = first; x < image.width; ++x) part.at(x - first, y) = image.at(x, y);
+  }
+  return part;
+}
+
+int check_finite(const std::string& path) {
+  const Image image = read_image(path);
+  long bad = 0;
+  for (const glm::vec4& p : image.pixels) {
+    if (!std::isfinite(p.r) || !std::isfinite(p.g) || !std::isfinite(p.b)) ++bad;
+  }
+  std::cout << path << ": " << bad << " pixels with NaN or Inf\n";
+  return bad == 0 ? kExitSuccess : kExitFailure;
+}
+
+int check_region(const std::string& shot_path, const std::string& reference_path, int first) {
+  const Image shot = read_image(shot_path);
+  const Image reference = read_image(reference_path);
+  if (shot.width != reference.width || shot.height != reference.height || first >= shot.width) {
+    std::cout << "the screenshot is " << shot.width << "x" << shot.height << ", expected "
+              << reference.width << "x" << reference.height << "\n";
+    return kExitFailure;
+  }
+  const CompareResult scene =
+      compare_images(columns_from(shot, first), columns_from(reference, first), {});
+  // The panel must have drawn something over the left part: it may not equal the scene there.
+  const CompareResult panel = compare_images(shot, reference, {});
+  std::cout << "scene area: " << scene.summary() << "; whole window: " << panel.summary() << "\n";
+  return scene.passed({}) && panel.off_pixels > 1000 ? kExitSuccess : kExitFailure;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app("Assertions on images for the tests", "image_check");
+  app.require_subcommand(1);
+  std::string image;
+  std::string reference;
+  int first_column = 0;
+  auto* finite = app.add_subcommand("finite", "No NaN or Inf in a PFM image");
+  finite->add_option("image", image)->required();
+  auto* region = app.add_subcommand("region", "A screenshot matches a render right of a column");
+  region->add_option("shot", image)->required();
+  region->add_option("reference", reference)->required();
+  region->add_option("first_column", first_column)->required();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (finite->parsed()) return check_finite(image);
+    return check_region(image, reference, first_column);
+  } catch (const Error& error) {
+    std::cerr << "image_check: " << error.what() << "\n";
+    return kExitFailure;
+  }
+}

@@ -1,0 +1,15 @@
+# One-step-wrong shaders that the golden comparison must catch. Each replaces one exact piece of a
+# shader (it must occur exactly once, so a mutation cannot silently stop applying) and expects
+# the render to FAIL against the golden. If one of these passes, the metric is too loose.
+
+# 01: the normal flipped, as when a face's corners are taken clockwise.
+shadelab_expect_mismatch(flipped_normal 01_flat_normals default flat.frag
+  "o_color = shade(v_normal);" "o_color = shade(-v_normal);")
+# 02: the interpolated normal not re-normalised.
+shadelab_expect_mismatch(not_renormalized 02_smooth_normals default smooth.frag
+  "vec3 normal = normalize(v_normal);" "vec3 normal = v_normal;")
+shadelab_expect_mismatch(not_renormalized_debug 02_smooth_normals normals_debug smooth.frag
+  "vec3 normal = normalize(v_normal);" "vec3 normal = v_normal;")
+# 03: mat3(model) instead of the inverse-transpose under a non-uniform scale.
+shadelab_expect_mismatch(model_matrix_for_normals 03_inverse_transpose normals_nonuniform
+  world_normals.vert "v_normal = u_normal_matrix * a_normal;" "v_normal = mat3(u_model) * a_normal;")

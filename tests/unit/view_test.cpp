@@ -1,0 +1,131 @@
+// View files: what they accept, and how they say no.
+#include <doctest/doctest.h>
+
+#include <string>
+
+#include "common/error.hpp"
+#include "common/view.hpp"
+
+using shadelab::OptionSet;
+using shadelab::parse_view;
+
+namespace {
+
+OptionSet chapter_options() {
+  OptionSet options;
+  options.add_choice("normals", {"smooth", "flat"}, "");
+  options.add_flag("wireframe", false, "");
+  options.add_number("exponent", 4.0, 1.0, 16.0, "");
+  return options;
+}
+
+std::string error_of(const std::string& json) {
+  try {
+    parse_view(json, "test.json", chapter_options());
+  } catch (const shadelab::Error& error) {
+    return error.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST_SUITE("framework") {
+  TEST_CASE("an empty view is valid and uses the documented defaults") {
+    const shadelab::View view = parse_view("{}", "test.json", chapter_options());
+    CHECK(view.objects.empty());
+    CHECK(view.lights.empty());
+    CHECK(view.camera.fov_y_degrees == 45.0F);
+    CHECK(view.options.is("normals", "smooth"));
+    CHECK_FALSE(view.split.has_value());
+  }
+
+  TEST_CASE("every documented key is read") {
+    const shadelab::View view = parse_view(R"({
+      "camera": {"position": [1, 2, 3], "target": [0, 1, 0], "up": [0, 2, 0], "fov_y": 60},
+      "background": [0.1, 0.2, 0.3], "ambient": [0.05, 0.05, 0.05],
+      "objects": [{"mesh": "cube", "position": [1, 0, 0], "rotation": [0, 90, 0],
+                   "scale": [1, 2, 3], "color": [1, 0, 0], "shininess": 64}],
+      "lights": [{"type": "spot", "color": [1, 1, 0], "intensity": 2, "direction": [0, 0, -2],
+                  "position": [0, 3, 0], "range": 10, "spot_falloff": 20}],
+      "options": {"normals": "flat", "wireframe": true, "exponent": 8}
+    })", "views/test.json", chapter_options());
+    CHECK(view.camera.position == glm::vec3(1, 2, 3));
+    CHECK(view.camera.up == glm::vec3(0, 1, 0));  // directions are normalised
+    CHECK(view.objects.at(0).transform.scale == glm::vec3(1, 2, 3));
+    CHECK(view.objects.at(0).shininess == 64.0F);
+    CHECK(view.lights.at(0).type == shadelab::LightType::spot);
+    CHECK(view.lights.at(0).direction == glm::vec3(0, 0, -1));
+    CHECK(view.lights.at(0).range == 10.0F);
+    CHECK(view.options.flag("wireframe"));
+    CHECK(view.options.number("exponent") == 8.0F);
+  }
+
+  TEST_CASE("a uniform scale may be one number; OBJ paths resolve against the view's folder") {
+    const shadelab::View view = parse_view(
+        R"({"objects": [{"mesh": "cube", "scale": 2}, {"mesh": "meshes/a.obj"}]})",
+        "/data/views/v.json", chapter_options());
+    CHECK(view.objects[0].transform.scale == glm::vec3(2.0F));
+    CHECK(view.objects[1].obj_path == "/data/views/meshes/a.obj");
+  }
+
+  TEST_CASE("two values for an option ask for a side-by-side comparison") {
+    const shadelab::View view =
+        parse_view(R"({"options": {"normals": ["flat", "smooth"]}})", "t.json", chapter_options());
+    REQUIRE(view.split.has_value());
+    CHECK(view.split->option == "normals");
+    CHECK(std::get<std::string>(view.split->left) == "flat");
+    CHECK(std::get<std::string>(view.split->right) == "smooth");
+  }
+
+  TEST_CASE("mistakes are reported with the file and the key") {
+    CHECK(error_of(R"({"objects": [{"mesh": "sphere", "colour": [1, 0, 0]}]})") ==
+          "test.json: objects[0].colour: unknown key (allowed here: color, mesh, position, "
+          "rotation, scale, segments, shininess)");
+    CHECK(error_of(R"({"camera": {"fov_y": "wide"}})") ==
+          "test.json: camera.fov_y: expected a number, got a string");
+    CHECK(error_of(R"({"ambient": [0.1, 0.2]})") ==
+          "test.json: ambient: expected an array of 3 numbers, got an array");
+    CHECK(error_of(R"({"objects": [{"color": [0, 2, 0]}]})") ==
+          "test.json: objects[0].color[1]: must be between 0 and 1, got 2");
+    CHECK(error_of(R"({"objects": [{"mesh": "teapot"}]})").find("objects[0].mesh: must be") !=
+          std::string::npos);
+    CHECK(error_of(R"({"objects": [{"mesh": "cube", "segments": 8}]})") ==
+          "test.json: objects[0].segments: only sphere, plane and torus have segments");
+    CHECK(error_of(R"({"objects": [{"segments": 8.5}]})") ==
+          "test.json: objects[0].segments: must be a whole number");
+    CHECK(error_of(R"({"lights": [{"color": [1, 1, 1]}]})") ==
+          "test.json: lights[0].type: every light needs a type");
+    CHECK(error_of(R"({"lights": [{"type": "directional", "position": [0, 1, 0]}]})")
+              .find("lights[0].position: unknown key") != std::string::npos);
+    CHECK(error_of(R"({"lights": [{"type": "point", "direction": [0, 1, 0]}]})")
+              .find("lights[0].direction: unknown key") != std::string::npos);
+    CHECK(error_of(R"({"lights": [{"type": "spot", "direction": [0, 0, 0]}]})") ==
+          "test.json: lights[0].direction: a direction must not be zero");
+    CHECK(error_of(R"({"camera": {"position": [0, 0, 0]}})") ==
+          "test.json: camera.target: the camera's target must differ from its position");
+    CHECK(error_of(R"({"camera": {"position": [0, 5, 0]}})") ==
+          "test.json: camera.up: must not be parallel to the viewing direction");
+    CHECK(error_of(R"({"options": {"shading": "phong"}})") ==
+          "test.json: options.shading: this chapter has no such option (it has: normals "
+          "wireframe exponent)");
+    CHECK(error_of(R"({"options": {"normals": "bumpy"}})") ==
+          "test.json: options.normals: expected one of: smooth flat; got \"bumpy\"");
+    CHECK(error_of(R"({"options": {"exponent": 99}})") ==
+          "test.json: options.exponent: must be between 1 and 16, got 99");
+    CHECK(error_of(R"({"colour": 1})") ==
+          "test.json: colour: unknown key (allowed here: ambient, background, camera, "
+          "description, lights, objects, options)");
+  }
+
+  TEST_CASE("invalid JSON is reported with line and column") {
+    const std::string error = error_of("{\n  \"objects\": [,]\n}");
+    CHECK(error.rfind("test.json:2:", 0) == 0);
+    CHECK(error.find("invalid JSON") != std::string::npos);
+  }
+
+  TEST_CASE("numbers too large for a float are refused") {
+    CHECK(error_of(R"({"objects": [{"position": [1e400, 0, 0]}]})").find("objects[0].position[0]") !=
+          std::string::npos);
+  }
+}
