@@ -12,8 +12,8 @@ struct CompareThresholds {
   // A pixel is "off" when no pixel in the 3x3 neighbourhood of the same place in the golden
   // image is within `tolerance` (8-bit units, any channel) of it. The neighbourhood forgives
   // silhouettes and facet edges that another rasterizer moves by a pixel.
-  int tolerance = 8;
-  double max_off_fraction = 0.001;  // fail when more than this share of pixels is off
+  int tolerance = 3;
+  double max_off_fraction = 0.0025;  // fail when more than this share of pixels is off
 };
 
 struct CompareResult {

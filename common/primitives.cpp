@@ -56,8 +56,9 @@ MeshData make_sphere(int segments) {
   add_grid(mesh, segments, stacks, [](float u, float v) {
     const float phi = u * glm::two_pi<float>();
     const float theta = v * glm::pi<float>();
-    const glm::vec3 n(std::sin(theta) * std::sin(phi), std::cos(theta),
-                      std::sin(theta) * std::cos(phi));
+    // sin(pi) is not exactly 0 in float: pin the poles so their triangles collapse exactly.
+    const float ring = (v == 0.0F || v == 1.0F) ? 0.0F : std::sin(theta);
+    const glm::vec3 n(ring * std::sin(phi), std::cos(theta), ring * std::cos(phi));
     return Vertex{n, n};
   });
   return mesh;

@@ -306,6 +306,8 @@ View parse_view(const std::string& text, const fs::path& file, const OptionSet& 
     }
     throw Error(file.string() + ":" + std::to_string(line) + ":" + std::to_string(column) +
                 ": invalid JSON (" + error.what() + ")");
+  } catch (const Json::exception& error) {  // e.g. a number too large for a double
+    throw Error(file.string() + ": invalid JSON (" + error.what() + ")");
   }
 
   View view;

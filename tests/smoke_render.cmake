@@ -1,4 +1,6 @@
 # Renders a chapter's default view to a float image and checks that no pixel is NaN or Inf.
+get_filename_component(folder ${OUT} DIRECTORY)
+file(MAKE_DIRECTORY ${folder})
 execute_process(COMMAND ${EXE} --render ${OUT} --size 128x128 RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "render failed (exit ${rc})")

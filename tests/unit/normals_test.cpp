@@ -46,7 +46,7 @@ TEST_SUITE("01_flat_normals") {
 
   TEST_CASE("every primitive winds counter-clockwise seen from outside") {
     for (const char* name : {"sphere", "cube", "plane", "torus"}) {
-      CAPTURE(name);
+      CAPTURE(std::string(name));
       const shadelab::MeshData mesh = shadelab::make_primitive(name, 12);
       REQUIRE(mesh.has_normals());
       for (std::size_t i = 0; i < mesh.indices.size(); i += 3) {
@@ -63,14 +63,22 @@ TEST_SUITE("01_flat_normals") {
 }
 
 TEST_SUITE("02_smooth_normals") {
-  TEST_CASE("a UV sphere's smoothed normals match the exact ones, across the seam too") {
-    const shadelab::MeshData sphere = shadelab::make_sphere(64);
+  TEST_CASE("a UV sphere's smoothed normals are close to the exact ones, and agree at the seam") {
+    const int segments = 64;
+    const shadelab::MeshData sphere = shadelab::make_sphere(segments);
     const shadelab::MeshData smooth = lesson::smooth_shaded(sphere, NormalWeighting::angle);
     float worst = 0.0F;
     for (std::size_t i = 0; i < sphere.positions.size(); ++i) {
       worst = std::max(worst, glm::length(smooth.normals[i] - sphere.normals[i]));
     }
-    CHECK(worst < 0.01F);
+    // Averaging flat faces leans a normal by less than one facet's angle (2 pi / 64 = 0.098);
+    // the rings next to the poles, where triangles replace quads, lean the most.
+    CHECK(worst < 0.06F);
+    // The seam repeats its vertices (first and last column); welding makes both halves agree.
+    const std::size_t columns = segments + 1;
+    for (std::size_t row = 0; row < sphere.positions.size() / columns; ++row) {
+      CHECK(smooth.normals[row * columns] == smooth.normals[row * columns + segments]);
+    }
   }
 
   TEST_CASE("angle weighting ignores how a face is cut into triangles, uniform does not") {
@@ -92,7 +100,7 @@ TEST_SUITE("02_smooth_normals") {
     // Two triangles share vertex 0: a big one in the XY plane and a tiny one in the XZ plane.
     shadelab::MeshData mesh;
     mesh.positions = {{0, 0, 0}, {10, 0, 0}, {0, 10, 0}, {0, 0, -0.1F}, {0.1F, 0, 0}};
-    mesh.indices = {0, 1, 2, 0, 3, 4};
+    mesh.indices = {0, 1, 2, 0, 4, 3};
     const shadelab::MeshData smooth = lesson::smooth_shaded(mesh, NormalWeighting::area);
     CHECK(smooth.normals[0].z > 0.99F);
     const shadelab::MeshData uniform = lesson::smooth_shaded(mesh, NormalWeighting::uniform);

@@ -35,7 +35,7 @@ TEST_SUITE("framework") {
 
     // A Mesa-style message about file 1 (a.glsl), line 2, and an NVIDIA-style one.
     const std::string mapped = shadelab::explain_shader_log(
-        "1:2(10): error: `c' undeclared\n2(1) : error C0000: syntax error", source);
+        "1:2(10): error: `c' undeclared\n0(1) : error C0000: syntax error", source);
     CHECK(mapped.find((dir / "a.glsl").string() + ":2: error: `c' undeclared") !=
           std::string::npos);
     CHECK(mapped.find("    2 | float a() { return b(); }") != std::string::npos);

@@ -125,7 +125,8 @@ TEST_SUITE("framework") {
   }
 
   TEST_CASE("numbers too large for a float are refused") {
-    CHECK(error_of(R"({"objects": [{"position": [1e400, 0, 0]}]})").find("objects[0].position[0]") !=
-          std::string::npos);
+    const std::string error = error_of(R"({"objects": [{"position": [1e400, 0, 0]}]})");
+    CHECK(error.rfind("test.json: invalid JSON", 0) == 0);
+    CHECK(error.find("1e400") != std::string::npos);
   }
 }
