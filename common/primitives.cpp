@@ -47,6 +47,10 @@ struct Vertex {
   glm::vec3 normal;
 };
 
+// An angle for t in [0, 1] around a full turn, with t = 1 mapped to exactly 0: sin(2 pi) is not
+// 0 in float, and a seam whose two copies differ in the last bit cannot be welded by position.
+float turn(float t) { return t == 1.0F ? 0.0F : t * glm::two_pi<float>(); }
+
 }  // namespace
 
 MeshData make_sphere(int segments) {
@@ -54,7 +58,7 @@ MeshData make_sphere(int segments) {
   const int stacks = std::max(2, segments / 2);
   // u runs around the Y axis, v from the north pole (v = 0) to the south pole (v = 1).
   add_grid(mesh, segments, stacks, [](float u, float v) {
-    const float phi = u * glm::two_pi<float>();
+    const float phi = turn(u);
     const float theta = v * glm::pi<float>();
     // sin(pi) is not exactly 0 in float: pin the poles so their triangles collapse exactly.
     const float ring = (v == 0.0F || v == 1.0F) ? 0.0F : std::sin(theta);
@@ -102,8 +106,8 @@ MeshData make_torus(int segments) {
   constexpr float kTube = 0.3F;
   MeshData mesh;
   add_grid(mesh, segments, std::max(3, segments / 2), [](float u, float v) {
-    const float phi = u * glm::two_pi<float>();    // around the Y axis
-    const float theta = v * glm::two_pi<float>();  // around the tube
+    const float phi = turn(u);    // around the Y axis
+    const float theta = turn(v);  // around the tube
     const glm::vec3 outward(std::sin(phi), 0.0F, std::cos(phi));
     // theta turns downwards on the outer side of the tube, keeping the grid counter-clockwise.
     const glm::vec3 n = outward * std::cos(theta) - glm::vec3(0.0F, std::sin(theta), 0.0F);
