@@ -78,8 +78,8 @@ void render_offscreen(Lesson& lesson, Scene& scene, ShaderLibrary& shaders,
   write_image(target.read(), output);
 }
 
-void run_window(Lesson& lesson, const ChapterInfo& chapter, const OptionSet& declared,
-                Scene& scene, ShaderLibrary& shaders, const Settings& settings) {
+void run_window(Lesson& lesson, const ChapterInfo& chapter, const OptionSet& declared, Scene& scene,
+                ShaderLibrary& shaders, const Settings& settings) {
   Window window(settings.width, settings.height, std::string("shadelab: ") + chapter.name);
   lesson.setup(shaders, scene);
   std::unique_ptr<RenderTarget> target;
@@ -117,7 +117,8 @@ void run_window(Lesson& lesson, const ChapterInfo& chapter, const OptionSet& dec
         draw_control_panel(lesson, declared, scene, shaders.error(), backend);
     if (requests.reset_camera) camera = scene.view.camera;
     if (requests.screenshot || window.key_pressed(GLFW_KEY_S)) {
-      save(target->read(), std::string(chapter.name) + "-" + std::to_string(++screenshots) + ".png");
+      save(target->read(),
+           std::string(chapter.name) + "-" + std::to_string(++screenshots) + ".png");
     }
     if (window.key_pressed(GLFW_KEY_ESCAPE)) window.close();
 
@@ -152,8 +153,8 @@ int run(Lesson& lesson, const ChapterInfo& chapter, int argc, char** argv) {
     render_offscreen(lesson, scene, shaders, settings, settings.render);
     return kExitSuccess;
   }
-  const bool wants_window = settings.backend == Backend::window || settings.frames > 0 ||
-                            !settings.screenshot.empty();
+  const bool wants_window =
+      settings.backend == Backend::window || settings.frames > 0 || !settings.screenshot.empty();
   if (!wants_window && (settings.backend != Backend::automatic || !display_available())) {
     // No display (a server, CI, a container): still show the student something.
     const fs::path output = std::string(chapter.name) + ".png";

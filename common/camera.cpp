@@ -15,7 +15,9 @@ glm::vec3 rotate(const glm::vec3& v, float radians, const glm::vec3& axis) {
 
 }  // namespace
 
-glm::mat4 Camera::view() const { return glm::lookAt(position, target, up); }
+glm::mat4 Camera::view() const {
+  return glm::lookAt(position, target, up);
+}
 
 glm::mat4 Camera::projection(float aspect) const {
   return glm::perspective(glm::radians(fov_y_degrees), aspect, near_plane, far_plane);

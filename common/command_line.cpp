@@ -31,11 +31,14 @@ std::optional<Settings> parse_command_line(int argc, char** argv, const std::str
   CLI::App app(description, name);
   app.footer(
       "Without --render the chapter opens a window (mouse: orbit, wheel: zoom, S: screenshot, "
-      "Esc: quit); where there is no display it renders offscreen to ./" + name + ".png.\n"
+      "Esc: quit); where there is no display it renders offscreen to ./" +
+      name +
+      ".png.\n"
       "Exit codes: 0 success, 1 run-time failure, 2 usage error.");
   std::string size = "512x512";
   std::string backend = "auto";
-  app.add_option("--view", settings.view, "View file (JSON) to render; default: views/default.json");
+  app.add_option("--view", settings.view,
+                 "View file (JSON) to render; default: views/default.json");
   app.add_option("--render", settings.render,
                  "Render one frame offscreen to OUT.png (8-bit) or OUT.pfm (float) and exit");
   app.add_option("--size", size, "Image or window size, WxH")->capture_default_str();

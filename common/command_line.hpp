@@ -12,9 +12,9 @@ namespace shadelab {
 constexpr int kMaxImageSide = 8192;  // a 8192x8192 float image is already 1 GiB
 
 struct Settings {
-  std::filesystem::path view;        // --view; empty: the chapter's views/default.json
-  std::filesystem::path render;      // --render OUT.png|OUT.pfm: one offscreen frame, then exit
-  int width = 512;                   // --size WxH
+  std::filesystem::path view;    // --view; empty: the chapter's views/default.json
+  std::filesystem::path render;  // --render OUT.png|OUT.pfm: one offscreen frame, then exit
+  int width = 512;               // --size WxH
   int height = 512;
   std::filesystem::path shaders;     // --shaders DIR: the chapter's shader files from DIR
   bool exercise = false;             // --exercise: the shaders of the chapter's exercise/ folder

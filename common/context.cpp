@@ -9,7 +9,8 @@ Backend parse_backend(std::string_view name) {
   if (name == "window") return Backend::window;
   if (name == "osmesa") return Backend::osmesa;
   if (name == "egl") return Backend::egl;
-  throw UsageError("--backend must be auto, window, osmesa or egl, not '" + std::string(name) + "'");
+  throw UsageError("--backend must be auto, window, osmesa or egl, not '" + std::string(name) +
+                   "'");
 }
 
 std::unique_ptr<OffscreenContext> make_offscreen_context(Backend backend) {

@@ -31,8 +31,8 @@ class EglContext final : public OffscreenContext {
       throw Error("egl: eglGetPlatformDisplayEXT is missing (is libegl-mesa0 installed?)");
     }
     std::string tried;
-    if (try_display(get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
-                                         nullptr))) {
+    if (try_display(
+            get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr))) {
       name_ = "egl (surfaceless)";
     } else {
       tried = "surfaceless: " + last_failure_;
@@ -91,9 +91,13 @@ class EglContext final : public OffscreenContext {
       eglTerminate(display);
       return false;
     }
-    const std::array<EGLint, 7> context_attributes = {
-        EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-        EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+    const std::array<EGLint, 7> context_attributes = {EGL_CONTEXT_MAJOR_VERSION,
+                                                      3,
+                                                      EGL_CONTEXT_MINOR_VERSION,
+                                                      3,
+                                                      EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                                      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                                      EGL_NONE};
     EGLContext context = eglCreateContext(display, config_count > 0 ? config : EGL_NO_CONFIG_KHR,
                                           EGL_NO_CONTEXT, context_attributes.data());
     if (context == EGL_NO_CONTEXT) {
@@ -120,6 +124,8 @@ class EglContext final : public OffscreenContext {
 
 }  // namespace
 
-std::unique_ptr<OffscreenContext> make_egl_context() { return std::make_unique<EglContext>(); }
+std::unique_ptr<OffscreenContext> make_egl_context() {
+  return std::make_unique<EglContext>();
+}
 
 }  // namespace shadelab

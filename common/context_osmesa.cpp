@@ -16,15 +16,20 @@ class OsmesaContext final : public OffscreenContext {
  public:
   OsmesaContext() {
     // A core profile context, so that the chapters cannot lean on deprecated fixed-function GL.
-    const std::array<int, 9> attributes = {OSMESA_FORMAT,        OSMESA_RGBA,
-                                           OSMESA_PROFILE,       OSMESA_CORE_PROFILE,
-                                           OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                                           OSMESA_CONTEXT_MINOR_VERSION, 3,
+    const std::array<int, 9> attributes = {OSMESA_FORMAT,
+                                           OSMESA_RGBA,
+                                           OSMESA_PROFILE,
+                                           OSMESA_CORE_PROFILE,
+                                           OSMESA_CONTEXT_MAJOR_VERSION,
+                                           3,
+                                           OSMESA_CONTEXT_MINOR_VERSION,
+                                           3,
                                            0};
     context_ = OSMesaCreateContextAttribs(attributes.data(), nullptr);
     if (context_ == nullptr) {
-      throw Error("osmesa: could not create an OpenGL 3.3 core context (is libosmesa6 installed, "
-                  "and GALLIUM_DRIVER set to llvmpipe or softpipe if at all?)");
+      throw Error(
+          "osmesa: could not create an OpenGL 3.3 core context (is libosmesa6 installed, "
+          "and GALLIUM_DRIVER set to llvmpipe or softpipe if at all?)");
     }
     // Rendering goes to framebuffer objects; OSMesa still wants a buffer to make current.
     if (OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, kSide, kSide) == 0) {

@@ -56,7 +56,9 @@ GpuMesh& GpuMesh::operator=(GpuMesh&& other) noexcept {
   return *this;
 }
 
-GpuMesh::~GpuMesh() { release(); }
+GpuMesh::~GpuMesh() {
+  release();
+}
 
 void GpuMesh::release() {
   if (vertex_array_ == 0) return;

@@ -18,7 +18,9 @@
 namespace shadelab {
 namespace {
 
-std::string describe_errno() { return errno != 0 ? std::strerror(errno) : "unknown reason"; }
+std::string describe_errno() {
+  return errno != 0 ? std::strerror(errno) : "unknown reason";
+}
 
 std::size_t pixel_count(int width, int height) {
   return static_cast<std::size_t>(width) * static_cast<std::size_t>(height);

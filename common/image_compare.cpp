@@ -51,8 +51,9 @@ CompareResult compare_images(const Image& actual, const Image& golden,
       }
       glm::vec4& shown = result.difference.at(x, y);
       if (explained) {
-        shown = glm::vec4(glm::min(glm::abs(glm::vec3(a) - glm::vec3(golden.at(x, y))) * 4.0F,
-                                   glm::vec3(1.0F)), 1.0F);
+        shown = glm::vec4(
+            glm::min(glm::abs(glm::vec3(a) - glm::vec3(golden.at(x, y))) * 4.0F, glm::vec3(1.0F)),
+            1.0F);
       } else {
         ++result.off_pixels;
         shown = glm::vec4(1.0F, 0.0F, 1.0F, 1.0F);

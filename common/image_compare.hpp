@@ -18,11 +18,11 @@ struct CompareThresholds {
 
 struct CompareResult {
   bool same_size = false;
-  int off_pixels = 0;        // pixels no golden neighbour explains
+  int off_pixels = 0;  // pixels no golden neighbour explains
   double off_fraction = 0.0;
-  int max_difference = 0;    // largest plain per-pixel difference, 8-bit units
-  double rmse = 0.0;         // plain root-mean-square difference, 8-bit units
-  Image difference;          // |actual - golden| per channel, amplified 4x; off pixels in magenta
+  int max_difference = 0;  // largest plain per-pixel difference, 8-bit units
+  double rmse = 0.0;       // plain root-mean-square difference, 8-bit units
+  Image difference;        // |actual - golden| per channel, amplified 4x; off pixels in magenta
   [[nodiscard]] bool passed(const CompareThresholds& thresholds) const {
     return same_size && off_fraction <= thresholds.max_off_fraction;
   }

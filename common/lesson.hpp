@@ -54,10 +54,10 @@ int run_lesson(Lesson& lesson, const ChapterInfo& chapter, int argc, char** argv
 
 }  // namespace shadelab
 
-#define SHADELAB_LESSON(Type)                                                      \
-  int main(int argc, char** argv) {                                                \
-    Type lesson;                                                                   \
+#define SHADELAB_LESSON(Type)                                                                \
+  int main(int argc, char** argv) {                                                          \
+    Type lesson;                                                                             \
     const shadelab::ChapterInfo chapter{SHADELAB_CHAPTER_NAME, SHADELAB_CHAPTER_DESCRIPTION, \
                                         SHADELAB_CHAPTER_DIR, SHADELAB_CHAPTERS_DIR};        \
-    return shadelab::run_lesson(lesson, chapter, argc, argv);                      \
+    return shadelab::run_lesson(lesson, chapter, argc, argv);                                \
   }

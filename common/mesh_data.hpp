@@ -11,7 +11,7 @@ namespace shadelab {
 
 struct MeshData {
   std::vector<glm::vec3> positions;
-  std::vector<glm::vec3> normals;  // one per position, or empty when the source had none
+  std::vector<glm::vec3> normals;      // one per position, or empty when the source had none
   std::vector<std::uint32_t> indices;  // three per triangle, counter-clockwise seen from outside
 
   [[nodiscard]] bool has_normals() const { return normals.size() == positions.size(); }

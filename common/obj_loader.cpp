@@ -12,7 +12,9 @@
 namespace shadelab {
 namespace {
 
-std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
+std::string first_line(const std::string& text) {
+  return text.substr(0, text.find('\n'));
+}
 
 glm::vec3 read_vec3(const std::vector<tinyobj::real_t>& values, int index) {
   const auto at = static_cast<std::size_t>(index) * 3;

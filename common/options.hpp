@@ -22,7 +22,7 @@ struct OptionSpec {
   std::vector<std::string> choices;  // Kind::choice: allowed values; the first is the default
   double minimum = 0.0;              // Kind::number: allowed range
   double maximum = 0.0;
-  OptionValue fallback;              // the value when a view does not set the option
+  OptionValue fallback;  // the value when a view does not set the option
 };
 
 class OptionSet {

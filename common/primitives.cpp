@@ -29,8 +29,8 @@ void add_grid(MeshData& mesh, int columns, int rows, VertexFunction vertex) {
     return first + static_cast<std::uint32_t>(row) * stride + static_cast<std::uint32_t>(column);
   };
   auto add = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-    const glm::vec3 edge_cross = glm::cross(mesh.positions[b] - mesh.positions[a],
-                                            mesh.positions[c] - mesh.positions[a]);
+    const glm::vec3 edge_cross =
+        glm::cross(mesh.positions[b] - mesh.positions[a], mesh.positions[c] - mesh.positions[a]);
     if (glm::dot(edge_cross, edge_cross) == 0.0F) return;  // zero area: a pole cap's spare half
     mesh.indices.insert(mesh.indices.end(), {a, b, c});
   };
@@ -49,7 +49,9 @@ struct Vertex {
 
 // An angle for t in [0, 1] around a full turn, with t = 1 mapped to exactly 0: sin(2 pi) is not
 // 0 in float, and a seam whose two copies differ in the last bit cannot be welded by position.
-float turn(float t) { return t == 1.0F ? 0.0F : t * glm::two_pi<float>(); }
+float turn(float t) {
+  return t == 1.0F ? 0.0F : t * glm::two_pi<float>();
+}
 
 }  // namespace
 
@@ -85,8 +87,8 @@ MeshData make_cube() {
   for (const Face& face : faces) {
     add_grid(mesh, 1, 1, [&](float u, float v) {
       // v grows downwards in add_grid's winding, so flip it to keep the faces counter-clockwise.
-      const glm::vec3 p = face.normal + face.right * (2.0F * u - 1.0F) +
-                          face.up * (1.0F - 2.0F * v);
+      const glm::vec3 p =
+          face.normal + face.right * (2.0F * u - 1.0F) + face.up * (1.0F - 2.0F * v);
       return Vertex{p, face.normal};
     });
   }

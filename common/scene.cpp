@@ -19,8 +19,8 @@ Scene load_scene(View view) {
       try {
         object.geometry = load_obj(spec.obj_path);
       } catch (const Error& error) {
-        throw Error(view.file.string() + ": objects[" + std::to_string(i) + "].mesh: " +
-                    error.what());
+        throw Error(view.file.string() + ": objects[" + std::to_string(i) +
+                    "].mesh: " + error.what());
       }
     }
     scene.objects.push_back(std::move(object));

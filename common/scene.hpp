@@ -13,7 +13,7 @@ namespace shadelab {
 
 struct SceneObject {
   ObjectSpec spec;
-  MeshData geometry;     // as loaded: normals are the primitive's exact ones or the file's (if any)
+  MeshData geometry;  // as loaded: normals are the primitive's exact ones or the file's (if any)
   glm::mat4 model{1.0F};
 };
 

@@ -79,8 +79,8 @@ class Expander {
                       ": malformed #include; write #include \"file.glsl\"");
         }
         expand(resolve(line.substr(open + 1, close - open - 1), path, line_number), false);
-        result_.text += "#line " + std::to_string(line_number + 1) + " " +
-                        std::to_string(number) + "\n";
+        result_.text +=
+            "#line " + std::to_string(line_number + 1) + " " + std::to_string(number) + "\n";
         continue;
       }
       result_.text += line + "\n";

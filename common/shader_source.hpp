@@ -10,7 +10,7 @@
 namespace shadelab {
 
 struct ShaderSource {
-  std::string text;                         // what is handed to glShaderSource
+  std::string text;                          // what is handed to glShaderSource
   std::vector<std::filesystem::path> files;  // file number N in `#line L N` is files[N]
 };
 

@@ -1,15 +1,14 @@
 #include "common/subprocess.hpp"
 
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <chrono>
-#include <cstdlib>
-#include <cstring>
 
 #include "common/error.hpp"
 

@@ -9,8 +9,8 @@
 namespace shadelab {
 
 struct ProcessLimits {
-  double seconds = 60.0;               // wall-clock; the child is killed (SIGKILL) past it
-  long long memory_bytes = 4LL << 30;  // address space (RLIMIT_AS)
+  double seconds = 60.0;                 // wall-clock; the child is killed (SIGKILL) past it
+  long long memory_bytes = 4LL << 30;    // address space (RLIMIT_AS)
   std::vector<std::string> environment;  // extra NAME=value entries
 };
 

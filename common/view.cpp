@@ -1,8 +1,7 @@
 #include "common/view.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <fstream>
@@ -69,8 +68,7 @@ class ObjectReader {
     return check_number(*value, key_path(key), low, high);
   }
 
-  double check_number(const Json& value, const std::string& where, double low,
-                      double high) const {
+  double check_number(const Json& value, const std::string& where, double low, double high) const {
     if (!value.is_number()) fail(where, "expected a number, got " + type_name(value));
     const double x = value.get<double>();
     if (!std::isfinite(x)) fail(where, "must be a finite number");
@@ -87,16 +85,14 @@ class ObjectReader {
     return check_vec3(*value, key_path(key), low, high);
   }
 
-  glm::vec3 check_vec3(const Json& value, const std::string& where, double low,
-                       double high) const {
+  glm::vec3 check_vec3(const Json& value, const std::string& where, double low, double high) const {
     if (!value.is_array() || value.size() != 3) {
       fail(where, "expected an array of 3 numbers, got " + type_name(value));
     }
     glm::vec3 v;
     for (int i = 0; i < 3; ++i) {
-      v[i] = static_cast<float>(
-          check_number(value[static_cast<std::size_t>(i)],
-                       where + "[" + std::to_string(i) + "]", low, high));
+      v[i] = static_cast<float>(check_number(value[static_cast<std::size_t>(i)],
+                                             where + "[" + std::to_string(i) + "]", low, high));
     }
     return v;
   }
@@ -168,8 +164,10 @@ ObjectSpec read_object(ObjectReader& reader, const fs::path& file) {
   object.mesh = reader.string("mesh", object.mesh);
   if (!is_primitive(object.mesh)) {
     if (fs::path(object.mesh).extension() != ".obj") {
-      reader.fail(reader.key_path("mesh"), "must be sphere, cube, plane, torus or a .obj file, "
-                                           "got \"" + object.mesh + "\"");
+      reader.fail(reader.key_path("mesh"),
+                  "must be sphere, cube, plane, torus or a .obj file, "
+                  "got \"" +
+                      object.mesh + "\"");
     }
     object.obj_path = fs::path(object.mesh).is_absolute() ? fs::path(object.mesh)
                                                           : file.parent_path() / object.mesh;
@@ -179,8 +177,8 @@ ObjectSpec read_object(ObjectReader& reader, const fs::path& file) {
   }
   object.segments = is_primitive(object.mesh) ? default_segments(object.mesh) : 0;
   if (const Json* segments = reader.get("segments"); segments != nullptr) {
-    const double count = reader.check_number(*segments, reader.key_path("segments"),
-                                             kMinSegments, kMaxSegments);
+    const double count =
+        reader.check_number(*segments, reader.key_path("segments"), kMinSegments, kMaxSegments);
     if (std::floor(count) != count) {
       reader.fail(reader.key_path("segments"), "must be a whole number");
     }
@@ -191,16 +189,16 @@ ObjectSpec read_object(ObjectReader& reader, const fs::path& file) {
   t.rotation_degrees = reader.vec3("rotation", t.rotation_degrees, -36000.0, 36000.0);
   if (const Json* scale = reader.get("scale"); scale != nullptr) {
     if (scale->is_number()) {
-      t.scale = glm::vec3(static_cast<float>(reader.check_number(
-          *scale, reader.key_path("scale"), -kMaxCoordinate, kMaxCoordinate)));
+      t.scale = glm::vec3(static_cast<float>(
+          reader.check_number(*scale, reader.key_path("scale"), -kMaxCoordinate, kMaxCoordinate)));
     } else {
-      t.scale = reader.check_vec3(*scale, reader.key_path("scale"), -kMaxCoordinate,
-                                  kMaxCoordinate);
+      t.scale =
+          reader.check_vec3(*scale, reader.key_path("scale"), -kMaxCoordinate, kMaxCoordinate);
     }
   }
   object.color = reader.vec3("color", object.color, 0.0, 1.0);
-  object.shininess = static_cast<float>(reader.number("shininess", object.shininess, 0.0,
-                                                      kMaxExponent));
+  object.shininess =
+      static_cast<float>(reader.number("shininess", object.shininess, 0.0, kMaxExponent));
   reader.finish();
   return object;
 }
@@ -215,10 +213,9 @@ LightSpec read_light(ObjectReader& reader) {
   } else if (type == "spot") {
     light.type = LightType::spot;
   } else {
-    reader.fail(reader.key_path("type"), type.empty()
-                                             ? "every light needs a type"
-                                             : "must be directional, point or spot, got \"" +
-                                                   type + "\"");
+    reader.fail(reader.key_path("type"),
+                type.empty() ? "every light needs a type"
+                             : "must be directional, point or spot, got \"" + type + "\"");
   }
   // Only the keys that mean something for this type are read; finish() rejects the others,
   // so "position" on a directional light is reported instead of silently ignored.
@@ -234,18 +231,19 @@ LightSpec read_light(ObjectReader& reader) {
     light.quadratic = static_cast<float>(reader.number("quadratic", 0.0, 0.0, 1e6));
   }
   if (light.type == LightType::spot) {
-    light.spot_falloff = static_cast<float>(reader.number("spot_falloff", light.spot_falloff, 0.0,
-                                                          kMaxExponent));
+    light.spot_falloff =
+        static_cast<float>(reader.number("spot_falloff", light.spot_falloff, 0.0, kMaxExponent));
   }
   reader.finish();
   return light;
 }
 
-OptionValue read_option_value(const ObjectReader& reader, const OptionSpec& spec,
-                              const Json& value, const std::string& where) {
+OptionValue read_option_value(const ObjectReader& reader, const OptionSpec& spec, const Json& value,
+                              const std::string& where) {
   switch (spec.kind) {
     case OptionSpec::Kind::flag:
-      if (!value.is_boolean()) reader.fail(where, "expected true or false, got " + type_name(value));
+      if (!value.is_boolean())
+        reader.fail(where, "expected true or false, got " + type_name(value));
       return value.get<bool>();
     case OptionSpec::Kind::number:
       return reader.check_number(value, where, spec.minimum, spec.maximum);

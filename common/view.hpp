@@ -26,9 +26,9 @@ enum class LightType : int {
 };
 
 struct ObjectSpec {
-  std::string mesh = "sphere";       // a primitive's name, or an OBJ file
-  std::filesystem::path obj_path;    // resolved against the view's folder; empty for primitives
-  int segments = 0;                  // tessellation of a primitive (0: its default)
+  std::string mesh = "sphere";     // a primitive's name, or an OBJ file
+  std::filesystem::path obj_path;  // resolved against the view's folder; empty for primitives
+  int segments = 0;                // tessellation of a primitive (0: its default)
   Transform transform;
   glm::vec3 color{0.8F};
   float shininess = 32.0F;
@@ -43,7 +43,7 @@ struct LightSpec {
   std::optional<float> range;  // point and spot: where range-based attenuation reaches zero
   float linear = 0.0F;         // classic attenuation 1 / (1 + linear d + quadratic d^2)
   float quadratic = 0.0F;
-  float spot_falloff = 8.0F;   // spot: exponent on the cosine to the spot's axis
+  float spot_falloff = 8.0F;  // spot: exponent on the cosine to the spot's axis
 };
 
 struct View {

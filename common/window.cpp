@@ -67,9 +67,13 @@ Window::~Window() {
   glfwTerminate();
 }
 
-bool Window::should_close() const { return glfwWindowShouldClose(window_) == GLFW_TRUE; }
+bool Window::should_close() const {
+  return glfwWindowShouldClose(window_) == GLFW_TRUE;
+}
 
-void Window::close() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
+void Window::close() {
+  glfwSetWindowShouldClose(window_, GLFW_TRUE);
+}
 
 glm::ivec2 Window::framebuffer_size() const {
   glm::ivec2 size;

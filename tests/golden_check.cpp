@@ -71,8 +71,8 @@ int main(int argc, char** argv) {
     const std::string name = view.stem().string();
     fs::create_directories(out);
     const fs::path actual = out / (name + ".actual.png");
-    std::vector<std::string> command = {exe.string(), "--view", view.string(),
-                                        "--render", actual.string(), "--size", "256x256"};
+    std::vector<std::string> command = {exe.string(),    "--view", view.string(), "--render",
+                                        actual.string(), "--size", "256x256"};
     if (!mutation.file.empty()) {
       const fs::path folder = out / (name + ".mutated");
       apply_mutation(mutation, chapter_dir, folder);
@@ -107,9 +107,10 @@ int main(int argc, char** argv) {
     if (result.same_size) write_png(result.difference, difference);
     const bool matched = result.passed(thresholds);
     const bool ok = matched != expect_mismatch;
-    std::cout << (ok ? "PASS " : "FAIL ") << name << (expect_mismatch ? " (expects a mismatch)" : "")
-              << ": " << result.summary() << " [tolerance " << thresholds.tolerance
-              << ", max off " << thresholds.max_off_fraction * 100.0 << "%]\n";
+    std::cout << (ok ? "PASS " : "FAIL ") << name
+              << (expect_mismatch ? " (expects a mismatch)" : "") << ": " << result.summary()
+              << " [tolerance " << thresholds.tolerance << ", max off "
+              << thresholds.max_off_fraction * 100.0 << "%]\n";
     if (!ok) {
       std::cout << "  expected: " << golden.string() << "\n  actual:   " << actual.string()
                 << "\n  diff:     " << difference.string() << "\n";

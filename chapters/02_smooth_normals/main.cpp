@@ -26,7 +26,8 @@ class SmoothNormals final : public shadelab::Lesson {
   void setup(shadelab::ShaderLibrary& shaders, const shadelab::Scene& scene) override {
     // Chapter 01's vertex shader is unchanged: the lesson is in the mesh and the fragment shader.
     smooth_program_ = &shaders.program({"01_flat_normals/flat.vert", "smooth.frag", {}});
-    flat_program_ = &shaders.program({"01_flat_normals/flat.vert", "01_flat_normals/flat.frag", {}});
+    flat_program_ =
+        &shaders.program({"01_flat_normals/flat.vert", "01_flat_normals/flat.frag", {}});
     for (const shadelab::SceneObject& object : scene.objects) {
       flat_.emplace_back(lesson::flat_shaded(object.geometry));
       for (std::size_t w = 0; w < kWeightings.size(); ++w) {

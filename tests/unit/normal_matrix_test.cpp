@@ -1,13 +1,13 @@
 // Chapter 03: the normal matrix.
-#include <doctest/doctest.h>
+#include "03_inverse_transpose/normal_matrix.hpp"
 
+#include <doctest/doctest.h>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
 #include <initializer_list>
 
-#include "03_inverse_transpose/normal_matrix.hpp"
 #include "common/transform.hpp"
 
 namespace {

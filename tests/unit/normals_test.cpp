@@ -1,6 +1,5 @@
 // Chapters 01 and 02: face normals and vertex-normal weighting.
 #include <doctest/doctest.h>
-
 #include <glm/geometric.hpp>
 
 #include "01_flat_normals/face_normals.hpp"
@@ -37,7 +36,8 @@ TEST_SUITE("01_flat_normals") {
   }
 
   TEST_CASE("flat_shaded gives each face its own three vertices and drops degenerate faces") {
-    const shadelab::MeshData mesh = shadelab::load_obj(SHADELAB_ASSETS_DIR "/meshes/degenerate.obj");
+    const shadelab::MeshData mesh =
+        shadelab::load_obj(SHADELAB_ASSETS_DIR "/meshes/degenerate.obj");
     const shadelab::MeshData flat = lesson::flat_shaded(mesh);
     REQUIRE(flat.triangle_count() == 1);
     CHECK(flat.positions.size() == 3);
@@ -108,13 +108,15 @@ TEST_SUITE("02_smooth_normals") {
   }
 
   TEST_CASE("a vertex touched only by a zero-area face still gets a unit normal") {
-    const shadelab::MeshData mesh = shadelab::load_obj(SHADELAB_ASSETS_DIR "/meshes/degenerate.obj");
+    const shadelab::MeshData mesh =
+        shadelab::load_obj(SHADELAB_ASSETS_DIR "/meshes/degenerate.obj");
     const shadelab::MeshData smooth = lesson::smooth_shaded(mesh, NormalWeighting::angle);
     for (const glm::vec3& n : smooth.normals) CHECK(glm::length(n) == doctest::Approx(1.0));
   }
 
   TEST_CASE("with_normals keeps a file's normals and computes missing ones") {
-    const shadelab::MeshData quad = shadelab::load_obj(SHADELAB_ASSETS_DIR "/meshes/quad_polygon.obj");
+    const shadelab::MeshData quad =
+        shadelab::load_obj(SHADELAB_ASSETS_DIR "/meshes/quad_polygon.obj");
     CHECK(lesson::with_normals(quad).normals == quad.normals);
     const shadelab::MeshData tetra =
         shadelab::load_obj(SHADELAB_ASSETS_DIR "/meshes/tetrahedron_no_normals.obj");

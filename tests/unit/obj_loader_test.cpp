@@ -1,10 +1,11 @@
 // OBJ files: what the loader accepts, and how it says no.
+#include "common/obj_loader.hpp"
+
 #include <doctest/doctest.h>
 
 #include <string>
 
 #include "common/error.hpp"
-#include "common/obj_loader.hpp"
 
 namespace {
 
@@ -29,7 +30,8 @@ TEST_SUITE("framework") {
   }
 
   TEST_CASE("a polygon is triangulated and keeps its normals") {
-    const shadelab::MeshData mesh = shadelab::load_obj(SHADELAB_ASSETS_DIR "/meshes/quad_polygon.obj");
+    const shadelab::MeshData mesh =
+        shadelab::load_obj(SHADELAB_ASSETS_DIR "/meshes/quad_polygon.obj");
     CHECK(mesh.triangle_count() == 2);
     REQUIRE(mesh.has_normals());
     CHECK(mesh.normals[0] == glm::vec3(0, 0, 1));

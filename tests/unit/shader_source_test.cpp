@@ -1,4 +1,6 @@
 // Shader files: #include, and mapping a driver's messages back to files and lines.
+#include "common/shader_source.hpp"
+
 #include <doctest/doctest.h>
 
 #include <filesystem>
@@ -6,7 +8,6 @@
 
 #include "common/error.hpp"
 #include "common/shader_program.hpp"
-#include "common/shader_source.hpp"
 
 namespace fs = std::filesystem;
 

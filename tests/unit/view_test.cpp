@@ -1,10 +1,11 @@
 // View files: what they accept, and how they say no.
+#include "common/view.hpp"
+
 #include <doctest/doctest.h>
 
 #include <string>
 
 #include "common/error.hpp"
-#include "common/view.hpp"
 
 using shadelab::OptionSet;
 using shadelab::parse_view;
@@ -49,7 +50,8 @@ TEST_SUITE("framework") {
       "lights": [{"type": "spot", "color": [1, 1, 0], "intensity": 2, "direction": [0, 0, -2],
                   "position": [0, 3, 0], "range": 10, "spot_falloff": 20}],
       "options": {"normals": "flat", "wireframe": true, "exponent": 8}
-    })", "views/test.json", chapter_options());
+    })",
+                                           "views/test.json", chapter_options());
     CHECK(view.camera.position == glm::vec3(1, 2, 3));
     CHECK(view.camera.up == glm::vec3(0, 1, 0));  // directions are normalised
     CHECK(view.objects.at(0).transform.scale == glm::vec3(1, 2, 3));
@@ -62,9 +64,9 @@ TEST_SUITE("framework") {
   }
 
   TEST_CASE("a uniform scale may be one number; OBJ paths resolve against the view's folder") {
-    const shadelab::View view = parse_view(
-        R"({"objects": [{"mesh": "cube", "scale": 2}, {"mesh": "meshes/a.obj"}]})",
-        "/data/views/v.json", chapter_options());
+    const shadelab::View view =
+        parse_view(R"({"objects": [{"mesh": "cube", "scale": 2}, {"mesh": "meshes/a.obj"}]})",
+                   "/data/views/v.json", chapter_options());
     CHECK(view.objects[0].transform.scale == glm::vec3(2.0F));
     CHECK(view.objects[1].obj_path == "/data/views/meshes/a.obj");
   }
