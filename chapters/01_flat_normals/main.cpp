@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "01_flat_normals/face_normals.hpp"
+#include "01_flat_normals/normal_view.hpp"
 #include "common/draw_objects.hpp"
 #include "common/lesson.hpp"
 
@@ -10,10 +11,7 @@ namespace {
 
 class FlatNormals final : public shadelab::Lesson {
  public:
-  void declare(shadelab::OptionSet& options) override {
-    options.add_choice("output", {"shaded", "normals"},
-                       "shaded: a fixed light; normals: the normal as a colour (debug view)");
-  }
+  void declare(shadelab::OptionSet& options) override { lesson::declare_normal_view(options); }
 
   void setup(shadelab::ShaderLibrary& shaders, const shadelab::Scene& scene) override {
     program_ = &shaders.program({"flat.vert", "flat.frag", {}});
@@ -24,7 +22,7 @@ class FlatNormals final : public shadelab::Lesson {
 
   void draw(const shadelab::Frame& frame) override {
     program_->use();
-    program_->set("u_show_normals", frame.options.is("output", "normals") ? 1 : 0);
+    lesson::apply_normal_view(*program_, frame.options);
     shadelab::draw_objects(*program_, frame, meshes_);
   }
 

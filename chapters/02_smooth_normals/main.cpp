@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "01_flat_normals/face_normals.hpp"
+#include "01_flat_normals/normal_view.hpp"
 #include "02_smooth_normals/vertex_normals.hpp"
 #include "common/draw_objects.hpp"
 #include "common/lesson.hpp"
@@ -19,8 +20,7 @@ class SmoothNormals final : public shadelab::Lesson {
                        "smooth: averaged vertex normals; flat: chapter 01's face normals");
     options.add_choice("weighting", {"angle", "area", "uniform"},
                        "how much each face counts in a vertex's average");
-    options.add_choice("output", {"shaded", "normals"},
-                       "shaded: a fixed light; normals: the normal as a colour (debug view)");
+    lesson::declare_normal_view(options);
   }
 
   void setup(shadelab::ShaderLibrary& shaders, const shadelab::Scene& scene) override {
@@ -40,7 +40,7 @@ class SmoothNormals final : public shadelab::Lesson {
     const bool flat = frame.options.is("normals", "flat");
     const shadelab::ShaderProgram& program = flat ? *flat_program_ : *smooth_program_;
     program.use();
-    program.set("u_show_normals", frame.options.is("output", "normals") ? 1 : 0);
+    lesson::apply_normal_view(program, frame.options);
     shadelab::draw_objects(program, frame, flat ? flat_ : smooth_[weighting(frame.options)]);
   }
 

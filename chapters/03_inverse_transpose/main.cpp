@@ -2,6 +2,7 @@
 // model matrix's 3x3 part; a non-uniform scale does not, and the inverse-transpose fixes it.
 #include <vector>
 
+#include "01_flat_normals/normal_view.hpp"
 #include "02_smooth_normals/vertex_normals.hpp"
 #include "03_inverse_transpose/normal_matrix.hpp"
 #include "common/draw_objects.hpp"
@@ -15,8 +16,7 @@ class InverseTranspose final : public shadelab::Lesson {
     options.add_choice("normal_matrix", {"inverse_transpose", "model"},
                        "inverse_transpose: correct; model: mat3(model), wrong under a "
                        "non-uniform scale");
-    options.add_choice("output", {"shaded", "normals"},
-                       "shaded: a fixed light; normals: the normal as a colour (debug view)");
+    lesson::declare_normal_view(options);
   }
 
   void setup(shadelab::ShaderLibrary& shaders, const shadelab::Scene& scene) override {
@@ -31,7 +31,7 @@ class InverseTranspose final : public shadelab::Lesson {
   void draw(const shadelab::Frame& frame) override {
     const bool wrong = frame.options.is("normal_matrix", "model");
     program_->use();
-    program_->set("u_show_normals", frame.options.is("output", "normals") ? 1 : 0);
+    lesson::apply_normal_view(*program_, frame.options);
     shadelab::draw_objects(*program_, frame, meshes_, [&](std::size_t i) {
       program_->set("u_normal_matrix",
                     wrong ? glm::mat3(frame.scene.objects[i].model) : normal_matrices_[i]);
