@@ -19,6 +19,7 @@ include(Dependencies)
 include(Warnings)
 include(Glad)
 include(Chapter)
+include(Exercise)
 
 set(SHADELAB_CHAPTERS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/chapters)
 
@@ -26,3 +27,18 @@ enable_testing()
 add_subdirectory(common)
 add_subdirectory(chapters)
 add_subdirectory(tests)
+
+# What the grader's separate build of submitted C++ needs from this one: the compiled framework
+# and solution libraries, and the exercise definitions (see cmake/Exercise.cmake).
+get_property(chapters GLOBAL PROPERTY SHADELAB_CHAPTERS)
+set(exported glad shadelab_common shadelab_warnings)
+foreach(chapter IN LISTS chapters)
+  if(TARGET lesson_${chapter})
+    list(APPEND exported lesson_${chapter})
+  endif()
+endforeach()
+export(TARGETS ${exported} FILE ${CMAKE_BINARY_DIR}/shadelab-targets.cmake)
+get_property(exercise_calls GLOBAL PROPERTY SHADELAB_EXERCISE_CALLS)
+file(WRITE ${CMAKE_BINARY_DIR}/shadelab-exercises.cmake
+     "# Written by CMakeLists.txt: the chapters' exercises, for tests/grader/exercise_build.\n"
+     "${exercise_calls}")

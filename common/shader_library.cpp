@@ -41,9 +41,9 @@ void ShaderLibrary::build(Entry& entry) const {
   const std::vector<fs::path> include_dirs = {chapter_dir_, chapters_dir_,
                                               SHADELAB_COMMON_SHADERS_DIR};
   const ShaderSource vertex =
-      load_shader_source(find(entry.spec.vertex), include_dirs, entry.spec.defines);
-  const ShaderSource fragment =
-      load_shader_source(find(entry.spec.fragment), include_dirs, entry.spec.defines);
+      load_shader_source(find(entry.spec.vertex), include_dirs, entry.spec.defines, override_dir_);
+  const ShaderSource fragment = load_shader_source(find(entry.spec.fragment), include_dirs,
+                                                   entry.spec.defines, override_dir_);
   entry.program = ShaderProgram(vertex, fragment);
   entry.files = vertex.files;
   entry.files.insert(entry.files.end(), fragment.files.begin(), fragment.files.end());

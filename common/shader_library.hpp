@@ -22,7 +22,8 @@ class ShaderLibrary {
  public:
   // A name without a folder is looked up in `override_dir` (the --shaders folder, may be empty),
   // then in `chapter_dir`; a name with a folder is relative to `chapters_dir`. #include searches
-  // next to the including file, then `chapter_dir`, `chapters_dir` and common/shaders.
+  // `override_dir`, next to the including file, then `chapter_dir`, `chapters_dir` and
+  // common/shaders, so an exercise's file replaces the chapter's wherever it is included.
   ShaderLibrary(std::filesystem::path chapter_dir, std::filesystem::path chapters_dir,
                 std::filesystem::path override_dir);
 

@@ -26,8 +26,9 @@ bool starts_with_directive(const std::string& line, const std::string& directive
 
 class Expander {
  public:
-  Expander(const std::vector<fs::path>& include_dirs, const std::vector<std::string>& defines)
-      : include_dirs_(include_dirs), defines_(defines) {}
+  Expander(const std::vector<fs::path>& include_dirs, const std::vector<std::string>& defines,
+           const fs::path& preferred_dir)
+      : include_dirs_(include_dirs), defines_(defines), preferred_dir_(preferred_dir) {}
 
   ShaderSource run(const fs::path& root) {
     expand(root, /*is_root=*/true);
@@ -36,7 +37,9 @@ class Expander {
 
  private:
   fs::path resolve(const std::string& name, const fs::path& from, int line) const {
-    std::vector<fs::path> candidates = {from.parent_path() / name};
+    std::vector<fs::path> candidates;
+    if (!preferred_dir_.empty()) candidates.push_back(preferred_dir_ / name);
+    candidates.push_back(from.parent_path() / name);
     for (const fs::path& dir : include_dirs_) candidates.push_back(dir / name);
     for (const fs::path& candidate : candidates) {
       if (fs::is_regular_file(candidate)) return fs::weakly_canonical(candidate);
@@ -92,14 +95,16 @@ class Expander {
 
   const std::vector<fs::path>& include_dirs_;
   const std::vector<std::string>& defines_;
+  const fs::path& preferred_dir_;
   ShaderSource result_;
 };
 
 }  // namespace
 
 ShaderSource load_shader_source(const fs::path& path, const std::vector<fs::path>& include_dirs,
-                                const std::vector<std::string>& defines) {
-  return Expander(include_dirs, defines).run(path);
+                                const std::vector<std::string>& defines,
+                                const fs::path& preferred_dir) {
+  return Expander(include_dirs, defines, preferred_dir).run(path);
 }
 
 }  // namespace shadelab

@@ -6,6 +6,8 @@
 #   mismatch   one-step-wrong shaders that must FAIL the golden comparison
 #   errors     bad input must give a one-line message and the right exit code
 # plus the window path under Xvfb and a float-target (PFM) smoke render per chapter.
+add_subdirectory(grader)
+
 set(GOLDEN_DIR ${CMAKE_CURRENT_SOURCE_DIR}/golden)
 set(TEST_OUTPUT ${CMAKE_BINARY_DIR}/test-output)
 

@@ -1,4 +1,5 @@
 shadelab_add_chapter(
   DESCRIPTION "Flat normals: one normal per face from the cross product of two edges"
   LESSON face_normals.cpp normal_view.cpp
-  SOURCES main.cpp)
+  SOURCES main.cpp
+  EXERCISE face_normals.cpp)

@@ -1,0 +1,52 @@
+# Exercises: a chapter's main.cpp built with the student's versions of its lesson files.
+#
+# shadelab_add_exercise(NAME NN_name DESCRIPTION "..." CHAPTER_DIR dir SOURCES abs... LESSON abs...
+#                       EXERCISE file... USES NN_name...)
+# builds NN_name_exercise from SOURCES plus the LESSON files, where each file named in EXERCISE is
+# taken from SHADELAB_EXERCISE_ROOT/NN_name/ (the student's folder) instead of the chapter. It links
+# only the SOLUTION lesson libraries of earlier chapters, so one unfinished exercise never breaks
+# the next chapter's.
+#
+# The main build calls it with SHADELAB_EXERCISE_ROOT unset: the starters in chapters/NN/exercise/.
+# The grader compiles submissions in its own build directory (tests/grader/exercise_build), which
+# imports the main build's libraries (shadelab-targets.cmake) and replays the same calls from
+# shadelab-exercises.cmake with SHADELAB_EXERCISE_ROOT pointing at a copy of the submission.
+function(shadelab_add_exercise)
+  cmake_parse_arguments(ARG "" "NAME;DESCRIPTION;CHAPTER_DIR" "SOURCES;LESSON;EXERCISE;USES"
+                        ${ARGN})
+  if(SHADELAB_EXERCISE_ROOT)
+    set(student_dir ${SHADELAB_EXERCISE_ROOT}/${ARG_NAME})
+  else()
+    set(student_dir ${ARG_CHAPTER_DIR}/exercise)
+  endif()
+  set(sources ${ARG_SOURCES})
+  foreach(file IN LISTS ARG_LESSON)
+    get_filename_component(base ${file} NAME)
+    if(base IN_LIST ARG_EXERCISE)
+      list(APPEND sources ${student_dir}/${base})
+    else()
+      list(APPEND sources ${file})
+    endif()
+  endforeach()
+  foreach(file IN LISTS ARG_EXERCISE)
+    if(NOT EXISTS ${student_dir}/${file})
+      message(STATUS "exercise ${ARG_NAME}: ${student_dir}/${file} is missing; not built")
+      return()
+    endif()
+  endforeach()
+  set(uses)
+  foreach(dep IN LISTS ARG_USES)
+    list(APPEND uses lesson_${dep})
+  endforeach()
+  get_filename_component(chapters_dir ${ARG_CHAPTER_DIR} DIRECTORY)
+  set(target ${ARG_NAME}_exercise)
+  add_executable(${target} ${sources})
+  target_link_libraries(${target} PRIVATE shadelab_common ${uses} shadelab_warnings)
+  target_include_directories(${target} PRIVATE ${chapters_dir})
+  target_compile_definitions(${target} PRIVATE
+    SHADELAB_CHAPTER_NAME="${ARG_NAME}"
+    SHADELAB_CHAPTER_DESCRIPTION="${ARG_DESCRIPTION}"
+    SHADELAB_CHAPTER_DIR="${ARG_CHAPTER_DIR}"
+    SHADELAB_CHAPTERS_DIR="${chapters_dir}")
+  set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endfunction()
