@@ -56,6 +56,18 @@ foreach(chapter IN LISTS chapters)
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${chapter}> -DIMAGE_CHECK=$<TARGET_FILE:image_check>
                    -DOUT=${TEST_OUTPUT}/smoke/${chapter}.pfm -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_render.cmake)
   set_tests_properties(smoke/${chapter} PROPERTIES LABELS "${chapter};smoke")
+  # Views named edge_cases*.json hold the inputs where the formulas are undefined unless guarded
+  # (shininess 0, a light on the surface, range 0, ...): their float renders must be finite too.
+  file(GLOB edge_views CONFIGURE_DEPENDS ${SHADELAB_CHAPTERS_DIR}/${chapter}/views/edge_cases*.json)
+  foreach(view IN LISTS edge_views)
+    get_filename_component(name ${view} NAME_WE)
+    add_test(NAME smoke/${chapter}/${name}
+             COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${chapter}> -DVIEW=${view}
+                     -DIMAGE_CHECK=$<TARGET_FILE:image_check>
+                     -DOUT=${TEST_OUTPUT}/smoke/${chapter}/${name}.pfm
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_render.cmake)
+    set_tests_properties(smoke/${chapter}/${name} PROPERTIES LABELS "${chapter};smoke")
+  endforeach()
 endforeach()
 
 # --- one-step-wrong shaders must fail the comparison ---------------------------------------------

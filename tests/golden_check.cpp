@@ -32,7 +32,18 @@ std::string read_text(const fs::path& path) {
 }
 
 // Writes the mutated copy of one shader into `folder`; the chapter loads it through --shaders.
+// The chapter's other shader files are copied next to it first: a file included without a folder
+// is searched next to the including file, so a mutated .glsl that the chapter's own shaders
+// include is picked up too (not only a main .vert or .frag).
 void apply_mutation(const Mutation& mutation, const fs::path& chapter_dir, const fs::path& folder) {
+  fs::create_directories(folder);
+  for (const fs::directory_entry& entry : fs::directory_iterator(chapter_dir)) {
+    const fs::path ext = entry.path().extension();
+    if (entry.is_regular_file() && (ext == ".vert" || ext == ".frag" || ext == ".glsl")) {
+      fs::copy_file(entry.path(), folder / entry.path().filename(),
+                    fs::copy_options::overwrite_existing);
+    }
+  }
   std::string text = read_text(chapter_dir / mutation.file);
   const auto at = text.find(mutation.find);
   if (at == std::string::npos || text.find(mutation.find, at + 1) != std::string::npos) {
@@ -40,7 +51,6 @@ void apply_mutation(const Mutation& mutation, const fs::path& chapter_dir, const
                 " (did the shader change? update the mutation)");
   }
   text.replace(at, mutation.find.size(), mutation.replace);
-  fs::create_directories(folder);
   std::ofstream(folder / mutation.file) << text;
 }
 

@@ -13,3 +13,9 @@ shadelab_expect_mismatch(not_renormalized_debug 02_smooth_normals normals_debug 
 # 03: mat3(model) instead of the inverse-transpose under a non-uniform scale.
 shadelab_expect_mismatch(model_matrix_for_normals 03_inverse_transpose normals_nonuniform
   world_normals.vert "v_normal = u_normal_matrix * a_normal;" "v_normal = mat3(u_model) * a_normal;")
+# 04: the ambient light added to the surface colour instead of multiplying it.
+shadelab_expect_mismatch(ambient_added 04_ambient default ambient.glsl
+  "return ambient_color * surface_color;" "return ambient_color + surface_color;")
+# 04: the lamp's light not multiplied by the surface (every object lit as if white).
+shadelab_expect_mismatch(light_not_multiplied 04_ambient multiply ambient.frag
+  "vec3 lit = light * u_surface_color;" "vec3 lit = light;")

@@ -1,7 +1,12 @@
-# Renders a chapter's default view to a float image and checks that no pixel is NaN or Inf.
+# Renders a chapter's default view (or VIEW, when given) to a float image and checks that no
+# pixel is NaN or Inf.
 get_filename_component(folder ${OUT} DIRECTORY)
 file(MAKE_DIRECTORY ${folder})
-execute_process(COMMAND ${EXE} --render ${OUT} --size 128x128 RESULT_VARIABLE rc)
+set(view_args)
+if(VIEW)
+  set(view_args --view ${VIEW})
+endif()
+execute_process(COMMAND ${EXE} ${view_args} --render ${OUT} --size 128x128 RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "render failed (exit ${rc})")
 endif()

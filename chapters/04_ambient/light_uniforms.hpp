@@ -1,0 +1,25 @@
+// Chapter 04's C++ side: the view's lights into the uniforms of lights.glsl, and the ambient
+// term itself, so that the unit tests can check the arithmetic the shaders do.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include <vector>
+
+#include "common/shader_program.hpp"
+#include "common/view.hpp"
+
+namespace lesson {
+
+// lights.glsl's MAX_LIGHTS: the size of the uniform array.
+inline constexpr int kMaxLights = 16;
+
+// Sets u_light_count and u_lights[i].* on `program` (which must be in use). Throws
+// shadelab::Error for more than kMaxLights lights rather than dropping some silently.
+void set_lights(const shadelab::ShaderProgram& program,
+                const std::vector<shadelab::LightSpec>& lights);
+
+// Lecture: ambientTerm = ambientColor * surfaceColor (a component-wise product).
+glm::vec3 ambient_term(const glm::vec3& ambient_color, const glm::vec3& surface_color);
+
+}  // namespace lesson

@@ -1,0 +1,23 @@
+// The scene's lights as plain uniforms, one struct per light (chapter 09 moves them into a
+// uniform buffer). Chapters 04-08 include this file; light_uniforms.cpp fills it from the view.
+#include "light_type.h"
+
+#ifndef MAX_LIGHTS
+#define MAX_LIGHTS 16
+#endif
+
+struct Light {
+  int type;            // LIGHT_TYPE_DIRECTIONAL, _POINT or _SPOT
+  vec3 color;
+  float intensity;
+  vec3 direction;      // unit length, the way the light travels (directional and spot)
+  vec3 position;       // point and spot
+  bool has_range;      // the view gave a range: range-based attenuation is possible
+  float range;         // where range-based attenuation reaches zero
+  float linear;        // classic attenuation 1 / (1 + linear d + quadratic d^2)
+  float quadratic;
+  float spot_falloff;  // exponent on the cosine to the spot's axis
+};
+
+uniform Light u_lights[MAX_LIGHTS];
+uniform int u_light_count;  // how many of u_lights are in use
