@@ -19,3 +19,12 @@ shadelab_expect_mismatch(ambient_added 04_ambient default ambient.glsl
 # 04: the lamp's light not multiplied by the surface (every object lit as if white).
 shadelab_expect_mismatch(light_not_multiplied 04_ambient multiply ambient.frag
   "vec3 lit = light * u_surface_color;" "vec3 lit = light;")
+# 05: the cosine not clamped, so surfaces facing away subtract light (below the ambient floor).
+shadelab_expect_mismatch(diffuse_not_saturated 05_lambert default diffuse.glsl
+  "return saturate(dot(normal, to_light)) * radiance" "return dot(normal, to_light) * radiance")
+# 05: the light's travel direction used as the direction TO the light (lit from the wrong side).
+shadelab_expect_mismatch(light_direction_not_negated 05_lambert two_lights lambert.glsl
+  "vec3 to_light = -u_lights[i].direction;" "vec3 to_light = u_lights[i].direction;")
+# 05: the per-pixel normal not re-normalised (too dark between the vertices of a coarse sphere).
+shadelab_expect_mismatch(per_pixel_not_renormalized 05_lambert per_vertex_vs_per_pixel lambert.frag
+  "lambert_shading(normalize(v_normal))" "lambert_shading(v_normal)")

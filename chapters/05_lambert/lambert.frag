@@ -1,0 +1,8 @@
+#version 330 core
+// Chapter 05, per pixel: the interpolated normal is re-normalised and lit at every fragment.
+#include "lambert.glsl"
+
+in vec3 v_normal;
+out vec4 o_color;
+
+void main() { o_color = vec4(lambert_shading(normalize(v_normal)), 1.0); }
