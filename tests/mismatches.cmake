@@ -28,3 +28,16 @@ shadelab_expect_mismatch(light_direction_not_negated 05_lambert two_lights lambe
 # 05: the per-pixel normal not re-normalised (too dark between the vertices of a coarse sphere).
 shadelab_expect_mismatch(per_pixel_not_renormalized 05_lambert per_vertex_vs_per_pixel lambert.frag
   "lambert_shading(normalize(v_normal))" "lambert_shading(v_normal)")
+# 06: the light reflected as if L were the incoming direction (the highlight on the wrong side).
+shadelab_expect_mismatch(reflect_wrong_sign 06_phong default specular.glsl
+  "vec3 reflected = reflect(-to_light, normal);" "vec3 reflected = reflect(to_light, normal);")
+# 06: N.V instead of R.V (a highlight that ignores where the light is).
+shadelab_expect_mismatch(n_dot_v_instead_of_r_dot_v 06_phong default specular.glsl
+  "specular_power(dot(reflected, to_camera), shininess)"
+  "specular_power(dot(normal, to_camera), shininess)")
+# 06: the half vector not normalised (N.H too large: a huge, blown-out highlight).
+shadelab_expect_mismatch(half_vector_not_normalized 06_phong phong_vs_blinn specular.glsl
+  "vec3 halfway = safe_normalize(to_light + to_camera);" "vec3 halfway = to_light + to_camera;")
+# 06: Blinn-Phong without the 4x exponent (a highlight twice as wide as Phong's).
+shadelab_expect_mismatch(blinn_exponent_not_scaled 06_phong blinn_same_exponent specular.glsl
+  "u_shininess * u_blinn_exponent_scale" "u_shininess")

@@ -9,6 +9,7 @@
 
 #include "04_ambient/light_uniforms.hpp"
 #include "05_lambert/lambert.hpp"
+#include "06_phong/phong.hpp"
 
 namespace {
 
@@ -42,5 +43,46 @@ TEST_SUITE("05_lambert") {
   TEST_CASE("grazing and back-facing light give zero, never negative") {
     CHECK(near(lesson::lambert_diffuse(up, {1, 0, 0}, white, white), glm::vec3(0.0F)));
     CHECK(near(lesson::lambert_diffuse(up, -up, white, white), glm::vec3(0.0F)));
+  }
+}
+
+TEST_SUITE("06_phong") {
+  const glm::vec3 up{0.0F, 1.0F, 0.0F};
+  const glm::vec3 white{1.0F};
+  // Light 45 degrees to one side of the normal; its mirror direction 45 degrees to the other.
+  const glm::vec3 to_light = glm::normalize(glm::vec3{-1.0F, 1.0F, 0.0F});
+  const glm::vec3 mirror = glm::normalize(glm::vec3{1.0F, 1.0F, 0.0F});
+
+  TEST_CASE("the Phong highlight at the mirror direction is 1, whatever the exponent") {
+    for (const float shininess : {1.0F, 32.0F, 1000.0F}) {
+      CHECK(near(lesson::phong_specular(up, to_light, mirror, shininess, white, white), white,
+                 1e-4F));
+    }
+  }
+  TEST_CASE("Phong falls off away from the mirror direction; looking back at the light gives 0") {
+    const glm::vec3 half_off = glm::normalize(glm::vec3{0.5F, 1.0F, 0.0F});
+    CHECK(lesson::phong_specular(up, to_light, half_off, 32.0F, white, white).x < 0.5F);
+    CHECK(near(lesson::phong_specular(up, to_light, to_light, 32.0F, white, white), {0, 0, 0}));
+  }
+  TEST_CASE("Blinn-Phong at the mirror direction is 1: there H is the normal") {
+    CHECK(near(lesson::blinn_phong_specular(up, to_light, mirror, 64.0F, white, white), white,
+               1e-4F));
+  }
+  TEST_CASE("4x the exponent makes Blinn-Phong's falloff close to Phong's") {
+    const float a = glm::radians(10.0F);  // the eye 10 degrees off the mirror direction
+    const glm::vec3 eye{std::sin(glm::radians(45.0F) + a), std::cos(glm::radians(45.0F) + a), 0};
+    const float phong = lesson::phong_specular(up, to_light, eye, 20.0F, white, white).x;
+    const float blinn = lesson::blinn_phong_specular(up, to_light, eye, 80.0F, white, white).x;
+    CHECK(blinn == doctest::Approx(phong).epsilon(0.02));
+  }
+  TEST_CASE("shininess 0 is defined as x^0 = 1, also where the cosine is 0") {
+    CHECK(lesson::specular_power(0.0F, 0.0F) == 1.0F);
+    CHECK(lesson::specular_power(0.3F, 0.0F) == 1.0F);
+  }
+  TEST_CASE("L = -V has no half vector: Blinn-Phong gives 0, not NaN") {
+    const glm::vec3 s = lesson::blinn_phong_specular(up, up, -up, 16.0F, white, white);
+    CHECK(std::isfinite(s.x));
+    CHECK(near(s, {0, 0, 0}));
+    CHECK(near(lesson::safe_normalize({0, 0, 0}), {0, 0, 0}));
   }
 }
