@@ -41,3 +41,15 @@ shadelab_expect_mismatch(half_vector_not_normalized 06_phong phong_vs_blinn spec
 # 06: Blinn-Phong without the 4x exponent (a highlight twice as wide as Phong's).
 shadelab_expect_mismatch(blinn_exponent_not_scaled 06_phong blinn_same_exponent specular.glsl
   "u_shininess * u_blinn_exponent_scale" "u_shininess")
+# 07: the range curve not clamped, so past the range it grows again (never stays at zero).
+shadelab_expect_mismatch(range_not_saturated 07_attenuation range_vs_classic attenuation.glsl
+  "saturate(1.0 - (d * d) / (range * range))" "(1.0 - (d * d) / (range * range))")
+# 07: the range curve in d instead of d^2 (a linear-looking, too early falloff).
+shadelab_expect_mismatch(range_not_squared_distance 07_attenuation range_vs_classic attenuation.glsl
+  "(d * d) / (range * range)" "d / range")
+# 07: the classic curve's quadratic term in d, not d^2.
+shadelab_expect_mismatch(classic_quadratic_linear 07_attenuation range_vs_classic attenuation.glsl
+  "quadratic * d * d" "quadratic * d")
+# 07: a directional light handled like a positioned one (it has no position: here the origin).
+shadelab_expect_mismatch(directional_as_point 07_attenuation default attenuation.glsl
+  "if (light.type == LIGHT_TYPE_DIRECTIONAL) {" "if (light.type == -1) {")

@@ -10,6 +10,7 @@
 #include "04_ambient/light_uniforms.hpp"
 #include "05_lambert/lambert.hpp"
 #include "06_phong/phong.hpp"
+#include "07_attenuation/attenuation.hpp"
 
 namespace {
 
@@ -84,5 +85,26 @@ TEST_SUITE("06_phong") {
     CHECK(std::isfinite(s.x));
     CHECK(near(s, {0, 0, 0}));
     CHECK(near(lesson::safe_normalize({0, 0, 0}), {0, 0, 0}));
+  }
+}
+
+TEST_SUITE("07_attenuation") {
+  TEST_CASE("range attenuation at half the range is (1 - 1/4)^2 = 0.5625") {
+    CHECK(lesson::range_attenuation(2.0F, 4.0F) == doctest::Approx(0.5625F));
+  }
+  TEST_CASE("range attenuation is 1 at the light and 0 at and beyond the range") {
+    CHECK(lesson::range_attenuation(0.0F, 4.0F) == doctest::Approx(1.0F));
+    CHECK(lesson::range_attenuation(4.0F, 4.0F) == 0.0F);
+    CHECK(lesson::range_attenuation(9.0F, 4.0F) == 0.0F);
+  }
+  TEST_CASE("range 0 reaches nothing, also at d = 0 (no 0/0)") {
+    CHECK(lesson::range_attenuation(0.0F, 0.0F) == 0.0F);
+    CHECK(lesson::range_attenuation(1.0F, 0.0F) == 0.0F);
+  }
+  TEST_CASE("classic attenuation: 1 at d = 0, 1/(1 + a d + b d^2) elsewhere, never 0") {
+    CHECK(lesson::classic_attenuation(0.0F, 0.7F, 1.8F) == doctest::Approx(1.0F));
+    CHECK(lesson::classic_attenuation(2.0F, 0.5F, 0.25F) == doctest::Approx(1.0F / 3.0F));
+    CHECK(lesson::classic_attenuation(1e3F, 0.5F, 0.25F) > 0.0F);
+    CHECK(lesson::classic_attenuation(5.0F, 0.0F, 0.0F) == doctest::Approx(1.0F));
   }
 }

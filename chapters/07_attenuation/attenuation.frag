@@ -1,0 +1,10 @@
+#version 330 core
+// Chapter 07: ambient + (diffuse + specular) * attenuation, summed over directional and point
+// lights (a spot light here is lit like a point light; its cone comes in chapter 08).
+#include "attenuation.glsl"
+
+in vec3 v_normal;
+in vec3 v_world_position;
+out vec4 o_color;
+
+void main() { o_color = vec4(total_lighting(normalize(v_normal), v_world_position), 1.0); }

@@ -1,0 +1,80 @@
+// Chapter 07: attenuation. A point light's contribution fades with distance. The classic
+// 1 / (1 + a d + b d^2) never reaches zero; the range-based curve does, at exactly the light's
+// range. Directional lights have no position and never fade. The window plots both curves.
+#include <imgui.h>
+
+#include <algorithm>
+#include <array>
+#include <vector>
+
+#include "02_smooth_normals/vertex_normals.hpp"
+#include "03_inverse_transpose/normal_matrix.hpp"
+#include "04_ambient/light_uniforms.hpp"
+#include "07_attenuation/attenuation.hpp"
+#include "common/draw_objects.hpp"
+#include "common/lesson.hpp"
+
+namespace {
+
+class Attenuation final : public shadelab::Lesson {
+ public:
+  void declare(shadelab::OptionSet& options) override {
+    options.add_choice("attenuation", {"range", "classic"},
+                       "range: lights with a range fade to 0 there; classic: 1/(1 + a d + b d^2) "
+                       "for every light");
+    options.add_choice("specular", {"phong", "blinn_phong"}, "the specular model of chapter 06");
+  }
+
+  void setup(shadelab::ShaderLibrary& shaders, const shadelab::Scene& scene) override {
+    program_ =
+        &shaders.program({"03_inverse_transpose/world_normals.vert", "attenuation.frag", {}});
+    for (const shadelab::SceneObject& object : scene.objects) {
+      meshes_.emplace_back(lesson::with_normals(object.geometry));
+      normal_matrices_.push_back(lesson::normal_matrix(object.model));
+    }
+  }
+
+  void draw(const shadelab::Frame& frame) override {
+    program_->use();
+    program_->set("u_ambient_color", frame.scene.view.ambient);
+    program_->set("u_attenuation_mode", frame.options.is("attenuation", "classic") ? 1 : 0);
+    program_->set("u_specular_model", frame.options.is("specular", "blinn_phong") ? 1 : 0);
+    program_->set("u_blinn_exponent_scale", 4.0F);
+    lesson::set_lights(*program_, frame.scene.view.lights);
+    shadelab::draw_objects(*program_, frame, meshes_, [&](std::size_t i) {
+      program_->set("u_normal_matrix", normal_matrices_[i]);
+    });
+  }
+
+  // Both curves for the first positioned light, over twice its range (or 10 units without one).
+  void panel(shadelab::Scene& scene) override {
+    const auto light = std::find_if(scene.view.lights.begin(), scene.view.lights.end(),
+                                    [](const shadelab::LightSpec& l) {
+                                      return l.type != shadelab::LightType::directional;
+                                    });
+    if (light == scene.view.lights.end()) return;
+    const float range = light->range.value_or(0.0F);
+    const float span = range > 0.0F ? 2.0F * range : 10.0F;
+    std::array<float, 64> classic{};
+    std::array<float, 64> ranged{};
+    for (std::size_t i = 0; i < classic.size(); ++i) {
+      const float d = span * static_cast<float>(i) / static_cast<float>(classic.size() - 1);
+      classic[i] = lesson::classic_attenuation(d, light->linear, light->quadratic);
+      ranged[i] = lesson::range_attenuation(d, range);
+    }
+    ImGui::Text("Attenuation of the first point/spot light, d = 0 .. %.1f", double{span});
+    ImGui::PlotLines("classic", classic.data(), static_cast<int>(classic.size()), 0, nullptr,
+                     0.0F, 1.0F, ImVec2(0.0F, 60.0F));
+    ImGui::PlotLines("range", ranged.data(), static_cast<int>(ranged.size()), 0, nullptr, 0.0F,
+                     1.0F, ImVec2(0.0F, 60.0F));
+  }
+
+ private:
+  const shadelab::ShaderProgram* program_ = nullptr;
+  std::vector<shadelab::GpuMesh> meshes_;
+  std::vector<glm::mat3> normal_matrices_;
+};
+
+}  // namespace
+
+SHADELAB_LESSON(Attenuation)
