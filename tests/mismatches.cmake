@@ -53,3 +53,9 @@ shadelab_expect_mismatch(classic_quadratic_linear 07_attenuation range_vs_classi
 # 07: a directional light handled like a positioned one (it has no position: here the origin).
 shadelab_expect_mismatch(directional_as_point 07_attenuation default attenuation.glsl
   "if (light.type == LIGHT_TYPE_DIRECTIONAL) {" "if (light.type == -1) {")
+# 08: the spot's axis compared with L instead of -L (the cone points back at the light).
+shadelab_expect_mismatch(spot_axis_reversed 08_point_and_spot_lights spot_cone_edge spot.glsl
+  "saturate(dot(-to_light, spot_direction))" "saturate(dot(to_light, spot_direction))")
+# 08: the cone's cosine without its falloff exponent (every spot as wide as falloff 1).
+shadelab_expect_mismatch(spot_falloff_ignored 08_point_and_spot_lights spot_falloffs spot.glsl
+  "return specular_power(cos_angle, spot_falloff);" "return cos_angle;")

@@ -11,6 +11,7 @@
 #include "05_lambert/lambert.hpp"
 #include "06_phong/phong.hpp"
 #include "07_attenuation/attenuation.hpp"
+#include "08_point_and_spot_lights/spot.hpp"
 
 namespace {
 
@@ -106,5 +107,25 @@ TEST_SUITE("07_attenuation") {
     CHECK(lesson::classic_attenuation(2.0F, 0.5F, 0.25F) == doctest::Approx(1.0F / 3.0F));
     CHECK(lesson::classic_attenuation(1e3F, 0.5F, 0.25F) > 0.0F);
     CHECK(lesson::classic_attenuation(5.0F, 0.0F, 0.0F) == doctest::Approx(1.0F));
+  }
+}
+
+TEST_SUITE("08_point_and_spot_lights") {
+  const glm::vec3 down{0.0F, -1.0F, 0.0F};  // the spot shines straight down
+
+  TEST_CASE("on the spot's axis the cone gives 1") {
+    CHECK(lesson::spot_amount({0, 1, 0}, down, 64.0F) == doctest::Approx(1.0F));
+  }
+  TEST_CASE("30 degrees off the axis with falloff 2 gives cos^2 30 = 0.75") {
+    const float a = glm::radians(30.0F);
+    CHECK(lesson::spot_amount({std::sin(a), std::cos(a), 0}, down, 2.0F) ==
+          doctest::Approx(0.75F));
+  }
+  TEST_CASE("outside the cone with a high falloff almost nothing arrives") {
+    const float a = glm::radians(40.0F);
+    CHECK(lesson::spot_amount({std::sin(a), std::cos(a), 0}, down, 128.0F) < 1e-10F);
+  }
+  TEST_CASE("behind the spot nothing arrives, for any falloff above 0") {
+    CHECK(lesson::spot_amount({0, -1, 0}, down, 1.0F) == 0.0F);
   }
 }

@@ -1,0 +1,30 @@
+// Chapter 08: the spot cone, multiplied into chapter 07's per-light factor. Chapter 09 includes
+// this file for spot_amount().
+#include "04_ambient/lights.glsl"
+
+// Chapter 07's total_lighting() calls LIGHT_FACTOR for each light; here that is spot_arrival,
+// declared first so that the loop can call it, defined below once light_arrival() exists.
+float spot_arrival(Light light, vec3 position, out vec3 to_light);
+#define LIGHT_FACTOR spot_arrival
+#include "07_attenuation/attenuation.glsl"
+
+// [spot]
+// Lecture, "Spot Light Calculation": the cosine between the spot's axis (the way it shines) and
+// the direction from the light to THIS point, which is -L. pow() of it gives a soft cone: a high
+// falloff exponent narrows it. saturate() first, so points behind the spot get 0, and pow never
+// sees a negative base. Falloff 0 is defined as x^0 = 1: a spot that lights every direction.
+float spot_amount(vec3 to_light, vec3 spot_direction, float spot_falloff) {
+  float cos_angle = saturate(dot(-to_light, spot_direction));
+  return specular_power(cos_angle, spot_falloff);
+}
+// [spot]
+
+// Attenuation, times the cone for spot lights (the lecture multiplies both into diffuse and
+// specular). A spot at the surface point has to_light = 0, so its cone, too, gives 0.
+float spot_arrival(Light light, vec3 position, out vec3 to_light) {
+  float factor = light_arrival(light, position, to_light);
+  if (light.type == LIGHT_TYPE_SPOT) {
+    factor *= spot_amount(to_light, light.direction, light.spot_falloff);
+  }
+  return factor;
+}
