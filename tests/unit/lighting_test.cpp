@@ -6,6 +6,7 @@
 #include <glm/trigonometric.hpp>
 
 #include <cmath>
+#include <initializer_list>
 
 #include "04_ambient/light_uniforms.hpp"
 #include "05_lambert/lambert.hpp"
@@ -57,8 +58,9 @@ TEST_SUITE("06_phong") {
 
   TEST_CASE("the Phong highlight at the mirror direction is 1, whatever the exponent") {
     for (const float shininess : {1.0F, 32.0F, 1000.0F}) {
+      // Float rounding leaves R.V a few ulps below 1; ^1000 turns that into about 1e-4.
       CHECK(near(lesson::phong_specular(up, to_light, mirror, shininess, white, white), white,
-                 1e-4F));
+                 1e-3F));
     }
   }
   TEST_CASE("Phong falls off away from the mirror direction; looking back at the light gives 0") {
