@@ -2,6 +2,9 @@
 
 #include <string>
 
+#include "02_smooth_normals/vertex_normals.hpp"
+#include "03_inverse_transpose/normal_matrix.hpp"
+#include "common/draw_objects.hpp"
 #include "common/error.hpp"
 
 namespace lesson {
@@ -31,6 +34,22 @@ void set_lights(const shadelab::ShaderProgram& program,
 
 glm::vec3 ambient_term(const glm::vec3& ambient_color, const glm::vec3& surface_color) {
   return ambient_color * surface_color;
+}
+
+void LitObjects::load(const shadelab::Scene& scene) {
+  for (const shadelab::SceneObject& object : scene.objects) {
+    meshes_.emplace_back(with_normals(object.geometry));
+    normal_matrices_.push_back(normal_matrix(object.model));
+  }
+}
+
+void LitObjects::draw(const shadelab::ShaderProgram& program, const shadelab::Frame& frame) const {
+  program.use();
+  program.set("u_ambient_color", frame.scene.view.ambient);
+  set_lights(program, frame.scene.view.lights);
+  shadelab::draw_objects(program, frame, meshes_, [&](std::size_t i) {
+    program.set("u_normal_matrix", normal_matrices_[i]);
+  });
 }
 
 }  // namespace lesson

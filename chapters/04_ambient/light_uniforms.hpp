@@ -6,6 +6,8 @@
 
 #include <vector>
 
+#include "common/gpu_mesh.hpp"
+#include "common/lesson.hpp"
 #include "common/shader_program.hpp"
 #include "common/view.hpp"
 
@@ -21,5 +23,18 @@ void set_lights(const shadelab::ShaderProgram& program,
 
 // Lecture: ambientTerm = ambientColor * surfaceColor (a component-wise product).
 glm::vec3 ambient_term(const glm::vec3& ambient_color, const glm::vec3& surface_color);
+
+// Every lit chapter draws the same way: meshes with smooth normals and chapter 03's normal
+// matrix per object, both computed once in setup; ambient and lights set once per draw.
+class LitObjects {
+ public:
+  void load(const shadelab::Scene& scene);
+  // Sets u_ambient_color, the lights and per object u_normal_matrix, then draws every object.
+  void draw(const shadelab::ShaderProgram& program, const shadelab::Frame& frame) const;
+
+ private:
+  std::vector<shadelab::GpuMesh> meshes_;
+  std::vector<glm::mat3> normal_matrices_;
+};
 
 }  // namespace lesson

@@ -3,10 +3,7 @@
 // combine: lights add, surfaces multiply.
 #include <vector>
 
-#include "02_smooth_normals/vertex_normals.hpp"
-#include "03_inverse_transpose/normal_matrix.hpp"
 #include "04_ambient/light_uniforms.hpp"
-#include "common/draw_objects.hpp"
 #include "common/lesson.hpp"
 
 namespace {
@@ -21,20 +18,13 @@ class Ambient final : public shadelab::Lesson {
 
   void setup(shadelab::ShaderLibrary& shaders, const shadelab::Scene& scene) override {
     program_ = &shaders.program({"03_inverse_transpose/world_normals.vert", "ambient.frag", {}});
-    for (const shadelab::SceneObject& object : scene.objects) {
-      meshes_.emplace_back(lesson::with_normals(object.geometry));
-      normal_matrices_.push_back(lesson::normal_matrix(object.model));
-    }
+    objects_.load(scene);
   }
 
   void draw(const shadelab::Frame& frame) override {
-    program_->use();
-    program_->set("u_ambient_color", frame.scene.view.ambient);
+    program_->use();  // the setters below act on the program in use
     program_->set("u_term", term(frame.options));
-    lesson::set_lights(*program_, frame.scene.view.lights);
-    shadelab::draw_objects(*program_, frame, meshes_, [&](std::size_t i) {
-      program_->set("u_normal_matrix", normal_matrices_[i]);
-    });
+    objects_.draw(*program_, frame);
   }
 
  private:
@@ -44,8 +34,7 @@ class Ambient final : public shadelab::Lesson {
   }
 
   const shadelab::ShaderProgram* program_ = nullptr;
-  std::vector<shadelab::GpuMesh> meshes_;
-  std::vector<glm::mat3> normal_matrices_;
+  lesson::LitObjects objects_;
 };
 
 }  // namespace
