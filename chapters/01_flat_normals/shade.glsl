@@ -14,8 +14,10 @@ const vec3 kToFixedLight = vec3(0.3713907, 0.7427814, 0.5570860);
 vec3 normal_as_color(vec3 normal) { return normal * 0.5 + 0.5; }
 // [normal-as-color]
 
+// [shade]
 vec4 shade(vec3 normal) {
   if (u_show_normals) return vec4(normal_as_color(normal), 1.0);
   float facing = max(dot(normal, kToFixedLight), 0.0);
   return vec4(u_surface_color * (0.25 + 0.75 * facing), 1.0);
 }
+// [shade]

@@ -13,6 +13,7 @@
 namespace lesson {
 namespace {
 
+// [corner-angle]
 // The angle at corner `a` of triangle (a, b, c), in radians.
 float corner_angle(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
   const glm::vec3 ab = b - a;
@@ -20,7 +21,9 @@ float corner_angle(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
   // atan2(|u x v|, u . v) stays accurate for tiny and near-straight angles, unlike acos(dot).
   return std::atan2(glm::length(glm::cross(ab, ac)), glm::dot(ab, ac));
 }
+// [corner-angle]
 
+// [weld]
 // One number per vertex: the vertex that first had this exact position.
 std::vector<std::uint32_t> weld_by_position(const std::vector<glm::vec3>& positions) {
   std::map<std::tuple<float, float, float>, std::uint32_t> first_at;
@@ -31,6 +34,7 @@ std::vector<std::uint32_t> weld_by_position(const std::vector<glm::vec3>& positi
   }
   return welded;
 }
+// [weld]
 
 }  // namespace
 

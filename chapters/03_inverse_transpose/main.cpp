@@ -23,8 +23,10 @@ class InverseTranspose final : public shadelab::Lesson {
     program_ = &shaders.program({"world_normals.vert", "02_smooth_normals/smooth.frag", {}});
     for (const shadelab::SceneObject& object : scene.objects) {
       meshes_.emplace_back(lesson::with_normals(object.geometry));
+      // [per-object]
       // Once per object, not per vertex or per frame: the model matrix does not change.
       normal_matrices_.push_back(lesson::normal_matrix(object.model));
+      // [per-object]
     }
   }
 
@@ -32,10 +34,12 @@ class InverseTranspose final : public shadelab::Lesson {
     const bool wrong = frame.options.is("normal_matrix", "model");
     program_->use();
     lesson::apply_normal_view(*program_, frame.options);
+    // [choose-matrix]
     shadelab::draw_objects(*program_, frame, meshes_, [&](std::size_t i) {
       program_->set("u_normal_matrix",
                     wrong ? glm::mat3(frame.scene.objects[i].model) : normal_matrices_[i]);
     });
+    // [choose-matrix]
   }
 
  private:

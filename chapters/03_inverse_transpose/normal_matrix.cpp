@@ -7,10 +7,12 @@
 
 namespace lesson {
 
+// [cofactor]
 glm::mat3 cofactor(const glm::mat3& m) {
   // Column j of the cofactor matrix, for columns a, b, c of m: b x c, c x a, a x b. Each is
   // perpendicular to the other two columns, which is exactly what a normal must stay.
   return {glm::cross(m[1], m[2]), glm::cross(m[2], m[0]), glm::cross(m[0], m[1])};
+// [cofactor]
 }
 
 // [normal-matrix]

@@ -1,0 +1,343 @@
+#!/usr/bin/env python3
+"""Build the shadelab book: Markdown pages with directives -> a static HTML site.
+
+Directives (each alone on its line in a page under book/):
+
+    !listing PATH REGION          the lines between two identical marker lines `// [REGION]`
+                                  in PATH (relative to the source root), as a code block
+    !figure CHAPTER VIEW "CAPTION"  CHAPTER's executable renders VIEW (relative to the chapter's
+                                  folder, or to the source root when it starts with `book/`)
+
+Pages: book/index.md, then book/NN_name.md for every chapter folder chapters/NN_name/ that has
+one (so chapters written elsewhere drop in by adding their page), then the appendix. Every
+directive is checked before anything is rendered, and every error names `file:line`.
+
+Usage: build_book.py [--source-root DIR] [--bin DIR] [--out DIR] [--size WxH] [--jobs N]
+Exit status: 0 success, 1 a check failed, 2 a usage error.
+"""
+
+import argparse
+import concurrent.futures
+import html.parser
+import os
+import re
+import shlex
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+LANGUAGES = {".cpp": "cpp", ".hpp": "cpp", ".h": "cpp", ".glsl": "glsl", ".vert": "glsl",
+             ".frag": "glsl", ".cmake": "cmake", ".json": "json", ".py": "python"}
+CHAPTER_RE = re.compile(r"^[0-9][0-9]_[a-z_]+$")
+
+
+class BookError(Exception):
+    """A problem in the book's sources; the message starts with `file:line:` where known."""
+
+
+def fail(message):
+    print(f"build_book: {message}", file=sys.stderr)
+    sys.exit(1)
+
+
+# --- pages -----------------------------------------------------------------------------------
+
+
+def page_list(root):
+    """The pages in reading order: (markdown path, html name)."""
+    book = root / "book"
+    chapters = sorted(p.name for p in (root / "chapters").iterdir()
+                      if p.is_dir() and CHAPTER_RE.match(p.name))
+    pages = [(book / "index.md", "index.html")]
+    pages += [(book / f"{c}.md", f"{c}.html") for c in chapters if (book / f"{c}.md").exists()]
+    # A chapter page without its chapter folder would describe code that is not there.
+    for md in sorted(book.glob("[0-9][0-9]_*.md")):
+        if md.stem not in chapters:
+            raise BookError(f"{md.relative_to(root)}:1: no chapter folder chapters/{md.stem}/ "
+                            "for this page; rename the page or add the chapter")
+    pages.append((book / "appendix_hlsl_glsl.md", "appendix_hlsl_glsl.html"))
+    for md, _ in pages:
+        if not md.exists():
+            raise BookError(f"{md.relative_to(root)}: missing page")
+    return pages
+
+
+def title_of(md_text, where):
+    """The first `# ` heading becomes pandoc's title (and so the <title> and the <h1>)."""
+    for line in md_text.splitlines():
+        if line.startswith("# "):
+            return line[2:].strip()
+    raise BookError(f"{where}:1: the page needs a `# Title` heading")
+
+
+# --- listings --------------------------------------------------------------------------------
+
+
+def read_region(root, rel_path, region, where):
+    """(first line number, lines) of REGION in the file, markers excluded, common indent removed."""
+    path = root / rel_path
+    if not path.is_file():
+        raise BookError(f"{where}: listing file {rel_path} does not exist")
+    marker = f"// [{region}]"
+    lines = path.read_text(encoding="utf-8").splitlines()
+    marks = [i for i, line in enumerate(lines) if line.strip() == marker]
+    if len(marks) != 2:
+        found = "no marker line" if not marks else f"{len(marks)} marker lines"
+        raise BookError(f"{where}: region [{region}] in {rel_path}: {found} `{marker}` "
+                        "(a region is the lines between exactly two identical marker lines)")
+    body = lines[marks[0] + 1:marks[1]]
+    if not any(line.strip() for line in body):
+        raise BookError(f"{where}: region [{region}] in {rel_path} is empty")
+    indent = min(len(l) - len(l.lstrip()) for l in body if l.strip())
+    return marks[0] + 2, [l[indent:] for l in body]
+
+
+def listing_block(rel_path, first, lines):
+    """A fenced code block numbered as in the source, with the file and lines as its caption."""
+    language = LANGUAGES.get(Path(rel_path).suffix, "")
+    last = first + len(lines) - 1
+    # A fence longer than any backtick run inside the code cannot be closed by it.
+    fence = "`" * max(3, 1 + max((len(m) for l in lines for m in re.findall(r"`+", l)),
+                                 default=0))
+    return ["::: listing", f"`{rel_path}`, lines {first}–{last}", "",
+            f'{fence} {{.{language or "text"} .numberLines startFrom="{first}"}}',
+            *lines, fence, ":::"]
+
+
+# --- figures ---------------------------------------------------------------------------------
+
+
+class Figure:
+    def __init__(self, chapter, view, name):
+        self.chapter, self.view, self.name = chapter, view, name
+
+
+def resolve_figure(root, chapter, view, where):
+    if not CHAPTER_RE.match(chapter) or not (root / "chapters" / chapter).is_dir():
+        raise BookError(f"{where}: figure: no chapter folder chapters/{chapter}/")
+    base = root if view.startswith("book/") else root / "chapters" / chapter
+    path = base / view
+    if not path.is_file():
+        raise BookError(f"{where}: figure: view file {path.relative_to(root)} does not exist")
+    # One PNG per (chapter, view): two pages showing the same view share it.
+    stem = re.sub(r"[^A-Za-z0-9]+", "_", str(Path(view).with_suffix("")))
+    return Figure(chapter, path, f"{chapter}__{stem}.png")
+
+
+# --- expansion -------------------------------------------------------------------------------
+
+
+def expand(root, md, figures):
+    """The page's Markdown with directives replaced; adds the page's figures to `figures`."""
+    rel = md.relative_to(root)
+    out, errors, in_fence = [], [], False
+    for number, line in enumerate(md.read_text(encoding="utf-8").splitlines(), 1):
+        where = f"{rel}:{number}"
+        if line.lstrip().startswith("```"):
+            in_fence = not in_fence
+        if in_fence or not line.startswith("!"):
+            out.append(line)
+            continue
+        try:
+            words = shlex.split(line)
+        except ValueError as error:
+            errors.append(f"{where}: cannot read the directive: {error}")
+            continue
+        try:
+            if words[0] == "!listing" and len(words) == 3:
+                first, lines = read_region(root, words[1], words[2], where)
+                out += listing_block(words[1], first, lines)
+            elif words[0] == "!figure" and len(words) == 4:
+                figure = resolve_figure(root, words[1], words[2], where)
+                figures[figure.name] = figure
+                out.append(f"![{words[3]}](figures/{figure.name})")
+            else:
+                raise BookError(f"{where}: unknown or malformed directive (expected "
+                                '`!listing PATH REGION` or `!figure CHAPTER VIEW "CAPTION"`)')
+        except BookError as error:
+            errors.append(str(error))
+    if in_fence:
+        errors.append(f"{rel}: a code fence is not closed")
+    return "\n".join(out) + "\n", errors
+
+
+def render_figures(figures, bin_dir, out_dir, size, jobs):
+    """Renders every figure with its chapter's executable, in parallel; returns the errors."""
+    (out_dir / "figures").mkdir(parents=True, exist_ok=True)
+
+    def render(figure):
+        exe = bin_dir / figure.chapter
+        if not exe.is_file():
+            return f"{figure.view}: no executable {exe} (run ./shadelab build first)"
+        target = out_dir / "figures" / figure.name
+        command = [str(exe), "--view", str(figure.view), "--render", str(target), "--size", size]
+        result = subprocess.run(command, capture_output=True, text=True, check=False)
+        if result.returncode != 0:
+            return f"{figure.view}: {figure.chapter} failed: {result.stderr.strip()}"
+        return None
+
+    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
+        return [e for e in pool.map(render, figures.values()) if e]
+
+
+# --- pandoc ----------------------------------------------------------------------------------
+
+
+def navigation(pages, index, titles):
+    """The header every page gets: previous, contents, next (only links that exist)."""
+    parts = []
+    if index > 0:
+        parts.append(f'<a rel="prev" href="{pages[index - 1][1]}">← {titles[index - 1]}</a>')
+    parts.append('<a href="index.html#contents">Contents</a>')
+    if index + 1 < len(pages):
+        parts.append(f'<a rel="next" href="{pages[index + 1][1]}">{titles[index + 1]} →</a>')
+    return '<nav class="book-nav">' + " · ".join(parts) + "</nav>\n"
+
+
+def contents(pages, titles):
+    """Appended to the introduction: the list of pages, which the navigation links to."""
+    lines = ["", "## Contents {#contents}", ""]
+    lines += [f"{i}. [{titles[i]}]({html_name})" for i, (_, html_name) in enumerate(pages) if i]
+    return "\n".join(lines) + "\n"
+
+
+def run_pandoc(markdown, title, nav, html_path, work):
+    source = work / (html_path.stem + ".md")
+    source.write_text(markdown, encoding="utf-8")
+    header = work / (html_path.stem + ".nav.html")
+    header.write_text(nav, encoding="utf-8")
+    command = ["pandoc", "--from=markdown", "--to=html5", "--mathml", "--standalone", "--toc",
+               "--toc-depth=2", "--css=book.css", f"--metadata=title:{title}",
+               f"--include-before-body={header}", f"--include-after-body={header}",
+               f"--output={html_path}", str(source)]
+    result = subprocess.run(command, capture_output=True, text=True, check=False)
+    if result.returncode != 0:
+        raise BookError(f"pandoc failed on {html_path.name}: {result.stderr.strip()}")
+
+
+# --- checks on the output --------------------------------------------------------------------
+
+
+class Links(html.parser.HTMLParser):
+    """Collects ids, link targets, image sources and MathML elements of one page."""
+
+    def __init__(self):
+        super().__init__()
+        self.ids, self.targets, self.images, self.math = set(), [], [], 0
+
+    def handle_starttag(self, tag, attrs):
+        attrs = dict(attrs)
+        if "id" in attrs:
+            self.ids.add(attrs["id"])
+        if tag == "a" and attrs.get("href"):
+            self.targets.append(attrs["href"])
+        if tag == "link" and attrs.get("href"):
+            self.targets.append(attrs["href"])
+        if tag == "img":
+            self.images.append(attrs.get("src", ""))
+        if tag == "math":
+            self.math += 1
+
+
+def check_site(out_dir, pages, figures):
+    errors, parsed = [], {}
+    for _, name in pages:
+        parser = Links()
+        parser.feed((out_dir / name).read_text(encoding="utf-8"))
+        parsed[name] = parser
+    referenced = set()
+    for name, parser in parsed.items():
+        for src in parser.images:
+            target = out_dir / src
+            if not target.is_file() or target.stat().st_size == 0:
+                errors.append(f"{name}: <img src=\"{src}\"> does not exist")
+            elif target.read_bytes()[:8] != b"\x89PNG\r\n\x1a\n":
+                errors.append(f"{name}: {src} is not a PNG")
+            referenced.add(src)
+        for href in parser.targets:
+            if re.match(r"^[a-z]+:", href):
+                continue  # an external link: not ours to check offline
+            file_part, _, anchor = href.partition("#")
+            target_name = file_part or name
+            if not (out_dir / target_name).exists():
+                errors.append(f"{name}: link to {href}: {target_name} does not exist")
+            elif anchor and (target_name not in parsed or anchor not in parsed[target_name].ids):
+                errors.append(f"{name}: link to {href}: no id \"{anchor}\" in {target_name}")
+    for figure in figures.values():
+        if f"figures/{figure.name}" not in referenced:
+            errors.append(f"figures/{figure.name} was rendered but no page shows it")
+    for png in sorted((out_dir / "figures").glob("*.png")):
+        if f"figures/{png.name}" not in referenced:
+            errors.append(f"figures/{png.name} is in the site but no page shows it")
+    return errors
+
+
+# --- main ------------------------------------------------------------------------------------
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--source-root", type=Path, default=HERE.parent,
+                        help="the tree holding book/ and chapters/ (default: this checkout)")
+    parser.add_argument("--bin", type=Path, help="the chapters' executables (default: ROOT/build/bin)")
+    parser.add_argument("--out", type=Path, help="the site (default: ROOT/build/book)")
+    parser.add_argument("--size", default="512x384", help="figure size, WxH (default 512x384)")
+    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
+    args = parser.parse_args()
+    root = args.source_root.resolve()
+    bin_dir = (args.bin or root / "build" / "bin").resolve()
+    out_dir = (args.out or root / "build" / "book").resolve()
+    if not re.match(r"^[0-9]+x[0-9]+$", args.size):
+        parser.error(f"--size {args.size}: expected WxH, for example 512x384")
+    if shutil.which("pandoc") is None:
+        fail("pandoc is not installed; ./shadelab book installs it (or: apt-get install pandoc)")
+
+    try:
+        pages = page_list(root)
+    except BookError as error:
+        fail(str(error))
+    # Every directive of every page first: a broken listing fails in a second, before rendering.
+    figures, expanded, errors, titles = {}, [], [], []
+    for md, _ in pages:
+        text, page_errors = expand(root, md, figures)
+        errors += page_errors
+        expanded.append(text)
+        try:
+            titles.append(title_of(text, md.relative_to(root)))
+        except BookError as error:
+            errors.append(str(error))
+    if errors:
+        fail("the book's sources have errors:\n  " + "\n  ".join(errors))
+
+    # Start from an empty site so that a figure no page uses any more cannot linger.
+    if out_dir.exists():
+        shutil.rmtree(out_dir)
+    out_dir.mkdir(parents=True)
+    shutil.copy(HERE / "book.css", out_dir / "book.css")
+    errors = render_figures(figures, bin_dir, out_dir, args.size, args.jobs)
+    if errors:
+        fail("rendering figures failed:\n  " + "\n  ".join(errors))
+
+    with tempfile.TemporaryDirectory() as work:
+        for i, ((_, html_name), text) in enumerate(zip(pages, expanded)):
+            # The title goes to pandoc's metadata; the heading itself would repeat it.
+            body = re.sub(r"^# .*\n", "", text, count=1, flags=re.M)
+            if i == 0:
+                body += contents(pages, titles)
+            try:
+                run_pandoc(body, titles[i], navigation(pages, i, titles), out_dir / html_name,
+                           Path(work))
+            except BookError as error:
+                fail(str(error))
+
+    errors = check_site(out_dir, pages, figures)
+    if errors:
+        fail("the site has errors:\n  " + "\n  ".join(errors))
+    print(f"build_book: {len(pages)} pages, {len(figures)} figures: {out_dir / 'index.html'}")
+
+
+if __name__ == "__main__":
+    main()
