@@ -292,8 +292,6 @@ def main():
     out_dir = (args.out or root / "build" / "book").resolve()
     if not re.match(r"^[0-9]+x[0-9]+$", args.size):
         parser.error(f"--size {args.size}: expected WxH, for example 512x384")
-    if shutil.which("pandoc") is None:
-        fail("pandoc is not installed; ./shadelab book installs it (or: apt-get install pandoc)")
 
     try:
         pages = page_list(root)
@@ -312,6 +310,8 @@ def main():
     if errors:
         fail("the book's sources have errors:\n  " + "\n  ".join(errors))
 
+    if shutil.which("pandoc") is None:
+        fail("pandoc is not installed; ./shadelab book installs it (or: apt-get install pandoc)")
     # Start from an empty site so that a figure no page uses any more cannot linger.
     if out_dir.exists():
         shutil.rmtree(out_dir)

@@ -1,0 +1,123 @@
+#!/usr/bin/env python3
+"""The book's tests beyond "it builds" (CTest label `book`).
+
+    book_check.py missing-region --source-root DIR --bin DIR
+        Copies book/ and chapters/ to a temporary folder, deletes one marker line of a region
+        that a page cites, and checks that build_book.py then fails and names `page:line`.
+        The real tree is never edited.
+    book_check.py chromium --site DIR
+        Opens index.html and one chapter page in headless Chromium (one launch per page) and
+        checks that the DOM it built has MathML and images whose files are real PNGs.
+        Exits 77 (CTest's skip) with a message when Chromium is not installed.
+"""
+
+import argparse
+import concurrent.futures
+import re
+import shutil
+import struct
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+SKIP = 77
+
+
+def missing_region(root, bin_dir):
+    page = root / "book" / "01_flat_normals.md"
+    # The first listing the page cites, so the test follows the page if the page changes.
+    for number, line in enumerate(page.read_text(encoding="utf-8").splitlines(), 1):
+        match = re.match(r"^!listing (\S+) (\S+)\s*$", line)
+        if match:
+            break
+    else:
+        sys.exit(f"{page}: no !listing directive to break")
+    source, region = match.groups()
+    with tempfile.TemporaryDirectory() as tmp:
+        copy = Path(tmp)
+        shutil.copytree(root / "book", copy / "book")
+        shutil.copytree(root / "chapters", copy / "chapters")
+        target = copy / source
+        lines = target.read_text(encoding="utf-8").splitlines(keepends=True)
+        marker = next(i for i, l in enumerate(lines) if l.strip() == f"// [{region}]")
+        del lines[marker]
+        target.write_text("".join(lines), encoding="utf-8")
+        result = subprocess.run(
+            [sys.executable, str(root / "book" / "build_book.py"), "--source-root", str(copy),
+             "--bin", str(bin_dir), "--out", str(copy / "out")],
+            capture_output=True, text=True, check=False)
+    expected = f"book/01_flat_normals.md:{number}:"
+    print(result.stderr.strip())
+    if result.returncode == 0:
+        sys.exit(f"FAIL: the book built although [{region}] in {source} lost a marker")
+    if expected not in result.stderr or region not in result.stderr:
+        sys.exit(f"FAIL: the error does not name {expected} and [{region}]")
+    print(f"ok: removing a marker of [{region}] fails the build at {expected}")
+
+
+def png_size(path):
+    data = path.read_bytes()[:24]
+    if len(data) < 24 or data[:8] != b"\x89PNG\r\n\x1a\n":
+        return None
+    return struct.unpack(">II", data[16:24])
+
+
+def dump_dom(chromium, page):
+    # --virtual-time-budget lets layout and image loads finish before the DOM is dumped.
+    command = [chromium, "--headless", "--disable-gpu", "--no-sandbox",
+               "--virtual-time-budget=2000", "--dump-dom", page.as_uri()]
+    return subprocess.run(command, capture_output=True, text=True, timeout=60, check=False)
+
+
+def chromium_check(site):
+    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
+    if chromium is None:
+        print("SKIP: chromium is not installed (./shadelab test installs it; "
+              "or: apt-get install chromium)")
+        sys.exit(SKIP)
+    chapters = sorted(site.glob("[0-9][0-9]_*.html"))
+    if not (site / "index.html").is_file() or not chapters:
+        sys.exit(f"FAIL: {site} has no index.html or no chapter page; build the book first")
+    pages = [site / "index.html", chapters[0]]
+    with concurrent.futures.ThreadPoolExecutor() as pool:
+        results = list(pool.map(lambda p: dump_dom(chromium, p), pages))
+    failures = []
+    for page, result in zip(pages, results):
+        dom = result.stdout
+        if result.returncode != 0 or "<body" not in dom:
+            failures.append(f"{page.name}: chromium failed ({result.returncode}): "
+                            f"{result.stderr.strip()[-300:]}")
+            continue
+        math = len(re.findall(r"<math\b", dom))
+        images = re.findall(r'<img\b[^>]*\bsrc="([^"]+)"', dom)
+        if math == 0:
+            failures.append(f"{page.name}: no <math> element in the rendered DOM")
+        if not images:
+            failures.append(f"{page.name}: no <img> element in the rendered DOM")
+        for src in images:
+            size = png_size(site / src)
+            if size is None or 0 in size:
+                failures.append(f"{page.name}: <img src=\"{src}\"> is not a readable PNG")
+        print(f"{page.name}: {math} <math> elements, {len(images)} images")
+    if failures:
+        sys.exit("FAIL:\n  " + "\n  ".join(failures))
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="check", required=True)
+    missing = sub.add_parser("missing-region")
+    missing.add_argument("--source-root", type=Path, required=True)
+    missing.add_argument("--bin", type=Path, required=True)
+    browser = sub.add_parser("chromium")
+    browser.add_argument("--site", type=Path, required=True)
+    args = parser.parse_args()
+    if args.check == "missing-region":
+        missing_region(args.source_root.resolve(), args.bin.resolve())
+    else:
+        chromium_check(args.site.resolve())
+
+
+if __name__ == "__main__":
+    main()
