@@ -111,8 +111,10 @@ def listing_block(rel_path, first, lines):
 
 
 class Figure:
-    def __init__(self, chapter, view, name):
-        self.chapter, self.view, self.name = chapter, view, name
+    """One image to render; `where` is the first directive that asked for it."""
+
+    def __init__(self, chapter, view, name, where):
+        self.chapter, self.view, self.name, self.where = chapter, view, name, where
 
 
 def resolve_figure(root, chapter, view, where):
@@ -124,7 +126,7 @@ def resolve_figure(root, chapter, view, where):
         raise BookError(f"{where}: figure: view file {path.relative_to(root)} does not exist")
     # One PNG per (chapter, view): two pages showing the same view share it.
     stem = re.sub(r"[^A-Za-z0-9]+", "_", str(Path(view).with_suffix("")))
-    return Figure(chapter, path, f"{chapter}__{stem}.png")
+    return Figure(chapter, path, f"{chapter}__{stem}.png", where)
 
 
 # --- expansion -------------------------------------------------------------------------------
@@ -152,7 +154,7 @@ def expand(root, md, figures):
                 out += listing_block(words[1], first, lines)
             elif words[0] == "!figure" and len(words) == 4:
                 figure = resolve_figure(root, words[1], words[2], where)
-                figures[figure.name] = figure
+                figures.setdefault(figure.name, figure)
                 out.append(f"![{words[3]}](figures/{figure.name})")
             else:
                 raise BookError(f"{where}: unknown or malformed directive (expected "
@@ -171,12 +173,12 @@ def render_figures(figures, bin_dir, out_dir, size, jobs):
     def render(figure):
         exe = bin_dir / figure.chapter
         if not exe.is_file():
-            return f"{figure.view}: no executable {exe} (run ./shadelab build first)"
+            return f"{figure.where}: no executable {exe} (run ./shadelab build first)"
         target = out_dir / "figures" / figure.name
         command = [str(exe), "--view", str(figure.view), "--render", str(target), "--size", size]
         result = subprocess.run(command, capture_output=True, text=True, check=False)
         if result.returncode != 0:
-            return f"{figure.view}: {figure.chapter} failed: {result.stderr.strip()}"
+            return f"{figure.where}: {figure.chapter} failed: {result.stderr.strip()}"
         return None
 
     with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
@@ -194,7 +196,7 @@ def navigation(pages, index, titles):
     parts.append('<a href="index.html#contents">Contents</a>')
     if index + 1 < len(pages):
         parts.append(f'<a rel="next" href="{pages[index + 1][1]}">{titles[index + 1]} →</a>')
-    return '<nav class="book-nav">' + " · ".join(parts) + "</nav>\n"
+    return '<nav class="book-nav">' + "".join(parts) + "</nav>\n"
 
 
 def contents(pages, titles):
@@ -282,7 +284,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--source-root", type=Path, default=HERE.parent,
                         help="the tree holding book/ and chapters/ (default: this checkout)")
-    parser.add_argument("--bin", type=Path, help="the chapters' executables (default: ROOT/build/bin)")
+    parser.add_argument("--bin", type=Path,
+                        help="the chapters' executables (default: ROOT/build/bin)")
     parser.add_argument("--out", type=Path, help="the site (default: ROOT/build/book)")
     parser.add_argument("--size", default="512x384", help="figure size, WxH (default 512x384)")
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 2)

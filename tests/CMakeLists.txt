@@ -90,7 +90,8 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(BOOK_OUT ${CMAKE_BINARY_DIR}/book)
 add_test(NAME book/build
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/book/build_book.py
-                 --source-root ${PROJECT_SOURCE_DIR} --bin ${CMAKE_BINARY_DIR}/bin --out ${BOOK_OUT})
+                 --source-root ${PROJECT_SOURCE_DIR} --bin ${CMAKE_BINARY_DIR}/bin
+                 --out ${BOOK_OUT})
 set_tests_properties(book/build PROPERTIES LABELS "book" FIXTURES_SETUP book_site)
 add_test(NAME book/missing_region
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/book_check.py missing-region
