@@ -140,7 +140,8 @@ def expand(root, md, figures):
         where = f"{rel}:{number}"
         if line.lstrip().startswith("```"):
             in_fence = not in_fence
-        if in_fence or not line.startswith("!"):
+        # `!word` starts a directive; `![alt](src)` stays a plain Markdown image.
+        if in_fence or not re.match(r"^!\w", line):
             out.append(line)
             continue
         try:
