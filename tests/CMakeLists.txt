@@ -103,16 +103,16 @@ endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(BOOK_OUT ${CMAKE_BINARY_DIR}/book)
 add_test(NAME book/build
-         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/book/build_book.py
+         COMMAND ${SHADELAB_GLAD_PYTHON} ${PROJECT_SOURCE_DIR}/book/build_book.py
                  --source-root ${PROJECT_SOURCE_DIR} --bin ${CMAKE_BINARY_DIR}/bin
                  --out ${BOOK_OUT})
 set_tests_properties(book/build PROPERTIES LABELS "book" FIXTURES_SETUP book_site)
 add_test(NAME book/missing_region
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/book_check.py missing-region
+         COMMAND ${SHADELAB_GLAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/book_check.py missing-region
                  --source-root ${PROJECT_SOURCE_DIR} --bin ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(book/missing_region PROPERTIES LABELS "book")
 add_test(NAME book/chromium
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/book_check.py chromium
+         COMMAND ${SHADELAB_GLAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/book_check.py chromium
                  --site ${BOOK_OUT})
 set_tests_properties(book/chromium PROPERTIES LABELS "book" FIXTURES_REQUIRED book_site
                      SKIP_RETURN_CODE 77)

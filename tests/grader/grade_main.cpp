@@ -145,6 +145,11 @@ int main(int argc, char** argv) {
   }
   try {
     const grader::Format chosen = grader::parse_format(format);
+    // Child processes and the exercise build run elsewhere: every path must be absolute.
+    request.out = fs::absolute(request.out);
+    if (!request.submission.empty()) request.submission = fs::absolute(request.submission);
+    if (!request.hidden_views.empty()) request.hidden_views = fs::absolute(request.hidden_views);
+    if (!batch.empty()) batch = fs::absolute(batch);
     const std::vector<std::string> known = grader::chapters_with_exercises(paths);
     for (const std::string& name : chapter_names) {
       request.chapters.push_back(resolve_chapter(name, known));

@@ -101,21 +101,30 @@ class Grader {
     // 2. A private copy of the submission (the student's folder is never built or written in),
     //    then its C++ compiled, chapter by chapter, so one compile error costs one chapter.
     std::map<std::string, std::string> problems;
-    for (const std::string& chapter : chapters) problems[chapter] = stage(chapter);
+    std::vector<std::string> to_build;
     for (const std::string& chapter : chapters) {
+      problems[chapter] = stage(chapter);
       if (problems[chapter].empty() && has_cpp(exercise_files(paths_, chapter))) {
-        problems[chapter] = build(chapter, submitted_from(chapter));
+        to_build.push_back(chapter);
       }
     }
+    build(to_build, problems);
     // 3. The submission's renders, each in its own child process.
     Report report;
     for (const std::string& chapter : chapters) {
       ChapterResult result{chapter, {}};
       for (const Case& c : cases) {
         if (c.chapter != chapter) continue;
-        result.cases.push_back(problems[chapter].empty()
-                                   ? run_case(c)
-                                   : failed(c, problems[chapter], build_output_[chapter]));
+        if (!problems[chapter].empty()) {
+          result.cases.push_back(failed(c, problems[chapter], build_output_[chapter]));
+          continue;
+        }
+        result.cases.push_back(run_case(c));
+        // A program that hung once will hang again: fail the chapter's other views at once
+        // instead of waiting out each one's time limit.
+        if (result.cases.back().message.find("timed out") != std::string::npos) {
+          problems[chapter] = "not run: the view " + c.view.stem().string() + " timed out";
+        }
       }
       report.chapters.push_back(std::move(result));
     }
@@ -184,31 +193,45 @@ class Grader {
     return {};
   }
 
-  std::string build(const std::string& chapter, const fs::path& shown) {
+  // Compiles every chapter's C++ in one build (in parallel, going on past errors), then gives
+  // each chapter that failed the compiler's messages about its own files.
+  void build(const std::vector<std::string>& chapters,
+             std::map<std::string, std::string>& problems) {
+    if (chapters.empty()) return;
     const fs::path build_dir = work_ / "build";
     ProcessLimits limits;
-    limits.seconds = 180.0;
-    if (!configured_) {
-      const ProcessResult configure = shadelab::run_process(
-          {"cmake", "-S", (paths_.source_dir / "tests/grader/exercise_build").string(), "-B",
-           build_dir.string(), "-G", "Ninja", "-DSHADELAB_SOURCE_DIR=" + paths_.source_dir.string(),
-           "-DSHADELAB_BINARY_DIR=" + paths_.binary_dir.string(),
-           "-DSHADELAB_EXERCISE_ROOT=" + (work_ / "submission").string()},
-          limits);
-      if (!configure.succeeded()) {
-        throw shadelab::Error("cannot configure the exercise build:\n" + configure.output);
+    limits.seconds = 300.0;
+    // Students' C++ is compiled without optimisation: it compiles fastest, and the time a
+    // render takes is spent in the GL driver anyway.
+    const ProcessResult configure = shadelab::run_process(
+        {"cmake", "-S", (paths_.source_dir / "tests/grader/exercise_build").string(), "-B",
+         build_dir.string(), "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Debug",
+         "-DCMAKE_CXX_FLAGS_DEBUG=-O0", "-DSHADELAB_SOURCE_DIR=" + paths_.source_dir.string(),
+         "-DSHADELAB_BINARY_DIR=" + paths_.binary_dir.string(),
+         "-DSHADELAB_EXERCISE_ROOT=" + (work_ / "submission").string()},
+        limits);
+    if (!configure.succeeded()) {
+      throw shadelab::Error("cannot configure the exercise build:\n" + configure.output);
+    }
+    std::vector<std::string> command = {"cmake", "--build", build_dir.string(), "--", "-k", "0"};
+    for (const std::string& chapter : chapters) command.push_back(chapter + "_exercise");
+    const ProcessResult compile = shadelab::run_process(command, limits);
+    for (const std::string& chapter : chapters) {
+      const fs::path exe = build_dir / "bin" / (chapter + "_exercise");
+      if (fs::exists(exe)) {
+        executables_[chapter] = exe;
+        continue;
       }
-      configured_ = true;
-    }
-    const ProcessResult compile = shadelab::run_process(
-        {"cmake", "--build", build_dir.string(), "--target", chapter + "_exercise"}, limits);
-    if (!compile.succeeded()) {
+      const fs::path staged = work_ / "submission" / chapter;
+      std::string mine;
+      std::istringstream lines(compile.output);
+      for (std::string line; std::getline(lines, line);) {
+        if (line.find(staged.string()) != std::string::npos) mine += line + "\n";
+      }
       build_output_[chapter] =
-          compiler_messages(compile.output, work_ / "submission" / chapter, shown);
-      return "does not compile: " + first_error_line(build_output_[chapter]);
+          compiler_messages(mine.empty() ? compile.output : mine, staged, submitted_from(chapter));
+      problems[chapter] = "does not compile: " + first_error_line(build_output_[chapter]);
     }
-    executables_[chapter] = build_dir / "bin" / (chapter + "_exercise");
-    return {};
   }
 
   static CaseResult new_case(const Case& c) {

@@ -1,0 +1,19 @@
+// Exercise 04: write ambient_term(). The rest of this file is complete.
+// Chapter 04: the ambient term, and the small helpers every later lighting chapter uses.
+// Included by chapters 04-09 as "04_ambient/ambient.glsl".
+
+uniform vec3 u_ambient_color;  // the view's "ambient": the scene's minimum light level
+uniform vec3 u_surface_color;  // the object's tint (later: a texture)
+
+// HLSL's saturate(): clamp to [0, 1]. Used wherever the lecture writes saturate() or max(0, .).
+float saturate(float x) { return clamp(x, 0.0, 1.0); }
+
+// TODO(exercise 04): the ambient term. Light bouncing around the scene is approximated by one
+// constant colour, and the surface reflects the part of it that matches its own colour.
+// Hint: colours multiply component by component when light strikes a surface. Until then the
+// ambient light is ignored and unlit parts of the scene are black.
+vec3 ambient_term(vec3 ambient_color, vec3 surface_color) { return vec3(0.0); }
+
+// What a light delivers before any geometry: its colour scaled by its intensity (the lecture's
+// "lightColor * lightIntensity").
+vec3 light_radiance(vec3 color, float intensity) { return color * intensity; }

@@ -1,0 +1,12 @@
+// Exercise 05: write lambert_diffuse(). The rest of this file is complete.
+// Chapter 05: Lambert's cosine law, the diffuse term. Chapters 06-09 include this file.
+#include "04_ambient/ambient.glsl"
+
+// TODO(exercise 05): Lambert's diffuse term for one light.
+// Hint: with unit vectors, dot(normal, to_light) is the cosine of the angle between the surface
+// and the light; a surface facing away gets no light (clamp with saturate). Then multiply by
+// the light's radiance and the surface colour. Until then every surface is lit as if facing the
+// light head-on.
+vec3 lambert_diffuse(vec3 normal, vec3 to_light, vec3 radiance, vec3 surface_color) {
+  return radiance * surface_color;
+}

@@ -1,0 +1,60 @@
+// Exercise 06: write phong_specular() and blinn_phong_specular(). The rest is complete.
+// Chapter 06: the specular term, Phong's and Blinn-Phong's. Chapters 07-09 include this file.
+#include "05_lambert/diffuse.glsl"
+
+#define SPECULAR_PHONG 0
+#define SPECULAR_BLINN_PHONG 1
+
+uniform int u_specular_model;         // SPECULAR_PHONG or SPECULAR_BLINN_PHONG
+uniform float u_blinn_exponent_scale;  // 4: a Blinn-Phong highlight about the size of Phong's
+uniform float u_shininess;             // the object's exponent (the view's "shininess")
+uniform vec3 u_camera_position;
+
+// normalize() of a zero vector divides by zero (NaN). Where a direction does not exist (a light
+// exactly at the surface point, L = -V for the half vector, the camera on the surface) this
+// returns the zero vector, so every dot product with it is 0: no light from a direction that
+// is not there, instead of a NaN that would spread through the sum.
+vec3 safe_normalize(vec3 v) {
+  float length_squared = dot(v, v);
+  return length_squared > 1e-24 ? v * inversesqrt(length_squared) : vec3(0.0);
+}
+
+// pow(x, y) is undefined in GLSL for x = 0 and y <= 0. Shininess 0 is allowed by the view
+// files, so define x^0 = 1 for every x in [0, 1] (the limit from x > 0): an exponent of 0 means
+// "no falloff at all", a surface that reflects the light equally in every direction.
+float specular_power(float cosine, float exponent) {
+  return exponent > 0.0 ? pow(saturate(cosine), exponent) : 1.0;
+}
+
+// TODO(exercise 06): Phong's specular term, (R . V)^shininess times radiance and surface colour.
+// Hint: R is the light mirrored about the normal. reflect(I, N) wants the INCOMING direction I,
+// and to_light points away from the surface. Raise the clamped cosine with specular_power()
+// above, which defines shininess 0 safely. Until then Phong gives no highlight at all.
+vec3 phong_specular(vec3 normal, vec3 to_light, vec3 to_camera, float shininess, vec3 radiance,
+                    vec3 surface_color) {
+  return vec3(0.0);
+}
+
+// TODO(exercise 06): Blinn-Phong's specular term, (N . H)^shininess with H halfway between L
+// and V. Hint: L = -V has no half vector: use safe_normalize() above, not normalize(). Until then
+// Blinn-Phong gives no highlight at all.
+vec3 blinn_phong_specular(vec3 normal, vec3 to_light, vec3 to_camera, float shininess,
+                          vec3 radiance, vec3 surface_color) {
+  return vec3(0.0);
+}
+
+// The specular term of whichever model the option chose.
+vec3 specular_term(vec3 normal, vec3 to_light, vec3 to_camera, vec3 radiance) {
+  if (u_specular_model == SPECULAR_BLINN_PHONG) {
+    return blinn_phong_specular(normal, to_light, to_camera, u_shininess * u_blinn_exponent_scale,
+                                radiance, u_surface_color);
+  }
+  return phong_specular(normal, to_light, to_camera, u_shininess, radiance, u_surface_color);
+}
+
+// One light's diffuse + specular (the part of the lecture's sum inside the parentheses), before
+// attenuation and the spot cone, which chapters 07 and 08 multiply in.
+vec3 diffuse_and_specular(vec3 normal, vec3 to_light, vec3 to_camera, vec3 radiance) {
+  return lambert_diffuse(normal, to_light, radiance, u_surface_color) +
+         specular_term(normal, to_light, to_camera, radiance);
+}

@@ -1,0 +1,64 @@
+// Exercise 07: write range_attenuation(). classic_attenuation() shows the other curve.
+// Chapter 07: how much of a light arrives at a point. Chapters 08-09 include this file.
+#include "06_phong/specular.glsl"
+#include "04_ambient/lights.glsl"
+
+#define ATTENUATION_RANGE 0
+#define ATTENUATION_CLASSIC 1
+
+uniform int u_attenuation_mode;  // ATTENUATION_RANGE: lights with a range use it
+
+// Lecture, "Attenuation functions": 1 / (1 + a d + b d^2). At d = 0 it is exactly 1, and with
+// a, b >= 0 the denominator never drops below 1, so there is no division by zero. But it never
+// reaches 0: every light touches every pixel, however far, and a, b say nothing about how far.
+float classic_attenuation(float d, float linear, float quadratic) {
+  return 1.0 / (1.0 + linear * d + quadratic * d * d);
+}
+
+// TODO(exercise 07): range-based attenuation, saturate(1 - d^2 / r^2) squared: 1 at the light,
+// exactly 0 from the range on. Hint: a range of 0 would divide by zero; such a light reaches
+// nothing. Until then lights with a range do not fade at all.
+float range_attenuation(float d, float range) { return 1.0; }
+
+// Which curve a positioned light uses: range-based when it has a range (unless the option asks
+// for the classic curve), classic otherwise.
+float light_attenuation(Light light, float d) {
+  if (light.has_range && u_attenuation_mode == ATTENUATION_RANGE) {
+    return range_attenuation(d, light.range);
+  }
+  return classic_attenuation(d, light.linear, light.quadratic);
+}
+
+// The direction from `position` to the light, and how much of the light gets there. A
+// directional light has no position, hence no distance, and never attenuates (lecture, "Can't
+// attenuate directional"). A light exactly at the surface point has no direction: to_light is
+// zero (safe_normalize), so N.L = 0 and the point gets no diffuse light instead of a NaN.
+float light_arrival(Light light, vec3 position, out vec3 to_light) {
+  if (light.type == LIGHT_TYPE_DIRECTIONAL) {
+    to_light = -light.direction;
+    return 1.0;
+  }
+  vec3 offset = light.position - position;
+  to_light = safe_normalize(offset);
+  return light_attenuation(light, length(offset));
+}
+
+// What one light adds at a point: (diffuse + specular) * attenuation (lecture, "Applying
+// attenuation"). LIGHT_FACTOR is the per-light scale: this chapter's light_arrival, or a
+// later chapter's own that multiplies more in (chapter 08's spot cone).
+#ifndef LIGHT_FACTOR
+#define LIGHT_FACTOR light_arrival
+#endif
+
+// Ambient + every light, the lecture's "Total light for a single pixel".
+vec3 total_lighting(vec3 normal, vec3 position) {
+  vec3 to_camera = safe_normalize(u_camera_position - position);
+  vec3 total = ambient_term(u_ambient_color, u_surface_color);
+  for (int i = 0; i < u_light_count; ++i) {
+    vec3 to_light;
+    float factor = LIGHT_FACTOR(u_lights[i], position, to_light);
+    vec3 radiance = light_radiance(u_lights[i].color, u_lights[i].intensity);
+    total += diffuse_and_specular(normal, to_light, to_camera, radiance) * factor;
+  }
+  return total;
+}

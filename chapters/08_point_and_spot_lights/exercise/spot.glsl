@@ -1,0 +1,26 @@
+// Exercise 08: write spot_amount(). The rest of this file is complete.
+// Chapter 08: the spot cone, multiplied into chapter 07's per-light factor. Chapter 09 includes
+// this file for spot_amount().
+#include "04_ambient/lights.glsl"
+
+// Chapter 07's total_lighting() calls LIGHT_FACTOR for each light; here that is spot_arrival,
+// declared first so that the loop can call it, defined below once light_arrival() exists.
+float spot_arrival(Light light, vec3 position, out vec3 to_light);
+#define LIGHT_FACTOR spot_arrival
+#include "07_attenuation/attenuation.glsl"
+
+// TODO(exercise 08): how much of a spot light's cone reaches this point.
+// Hint: the cosine between the spot's axis and the direction from the light to this point
+// (that is -to_light), clamped with saturate, raised to spot_falloff with specular_power()
+// (chapter 06, which defines an exponent of 0 safely). Until then spots light like point lights.
+float spot_amount(vec3 to_light, vec3 spot_direction, float spot_falloff) { return 1.0; }
+
+// Attenuation, times the cone for spot lights (the lecture multiplies both into diffuse and
+// specular). A spot at the surface point has to_light = 0, so its cone, too, gives 0.
+float spot_arrival(Light light, vec3 position, out vec3 to_light) {
+  float factor = light_arrival(light, position, to_light);
+  if (light.type == LIGHT_TYPE_SPOT) {
+    factor *= spot_amount(to_light, light.direction, light.spot_falloff);
+  }
+  return factor;
+}
