@@ -16,4 +16,6 @@ vec3 ambient_term(vec3 ambient_color, vec3 surface_color) { return ambient_color
 
 // What a light delivers before any geometry: its colour scaled by its intensity (the lecture's
 // "lightColor * lightIntensity").
+// [radiance]
 vec3 light_radiance(vec3 color, float intensity) { return color * intensity; }
+// [radiance]

@@ -15,6 +15,7 @@ void set_lights(const shadelab::ShaderProgram& program,
     throw shadelab::Error("this chapter draws at most " + std::to_string(kMaxLights) +
                           " lights; the view has " + std::to_string(lights.size()));
   }
+  // [set-lights]
   program.set("u_light_count", static_cast<int>(lights.size()));
   for (std::size_t i = 0; i < lights.size(); ++i) {
     const shadelab::LightSpec& light = lights[i];
@@ -30,6 +31,7 @@ void set_lights(const shadelab::ShaderProgram& program,
     program.set(at + "quadratic", light.quadratic);
     program.set(at + "spot_falloff", light.spot_falloff);
   }
+  // [set-lights]
 }
 
 glm::vec3 ambient_term(const glm::vec3& ambient_color, const glm::vec3& surface_color) {

@@ -6,6 +6,7 @@
 #define MAX_LIGHTS 16
 #endif
 
+// [light-struct]
 struct Light {
   int type;            // LIGHT_TYPE_DIRECTIONAL, _POINT or _SPOT
   vec3 color;
@@ -21,3 +22,4 @@ struct Light {
 
 uniform Light u_lights[MAX_LIGHTS];
 uniform int u_light_count;  // how many of u_lights are in use
+// [light-struct]

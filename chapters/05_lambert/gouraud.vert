@@ -13,7 +13,9 @@ uniform mat3 u_normal_matrix;  // chapter 03's inverse-transpose
 
 out vec3 v_color;
 
+// [per-vertex]
 void main() {
   v_color = lambert_shading(normalize(u_normal_matrix * a_normal));
   gl_Position = u_view_projection * (u_model * vec4(a_position, 1.0));
 }
+// [per-vertex]

@@ -5,4 +5,6 @@
 in vec3 v_normal;
 out vec4 o_color;
 
+// [per-pixel]
 void main() { o_color = vec4(lambert_shading(normalize(v_normal)), 1.0); }
+// [per-pixel]

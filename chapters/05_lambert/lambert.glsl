@@ -4,6 +4,7 @@
 #include "04_ambient/lights.glsl"
 
 // Lecture, "Total light": ambient + the diffuse term of every light.
+// [lambert-shading]
 vec3 lambert_shading(vec3 normal) {
   vec3 total = ambient_term(u_ambient_color, u_surface_color);
   for (int i = 0; i < u_light_count; ++i) {
@@ -15,3 +16,4 @@ vec3 lambert_shading(vec3 normal) {
   }
   return total;
 }
+// [lambert-shading]

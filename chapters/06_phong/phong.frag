@@ -8,6 +8,7 @@ in vec3 v_normal;
 in vec3 v_world_position;
 out vec4 o_color;
 
+// [phong-main]
 void main() {
   vec3 normal = normalize(v_normal);
   vec3 to_camera = safe_normalize(u_camera_position - v_world_position);
@@ -19,3 +20,4 @@ void main() {
   }
   o_color = vec4(total, 1.0);
 }
+// [phong-main]

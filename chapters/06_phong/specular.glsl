@@ -13,17 +13,21 @@ uniform vec3 u_camera_position;
 // exactly at the surface point, L = -V for the half vector, the camera on the surface) this
 // returns the zero vector, so every dot product with it is 0: no light from a direction that
 // is not there, instead of a NaN that would spread through the sum.
+// [safe-normalize]
 vec3 safe_normalize(vec3 v) {
   float length_squared = dot(v, v);
   return length_squared > 1e-24 ? v * inversesqrt(length_squared) : vec3(0.0);
 }
+// [safe-normalize]
 
 // pow(x, y) is undefined in GLSL for x = 0 and y <= 0. Shininess 0 is allowed by the view
 // files, so define x^0 = 1 for every x in [0, 1] (the limit from x > 0): an exponent of 0 means
 // "no falloff at all", a surface that reflects the light equally in every direction.
+// [specular-power]
 float specular_power(float cosine, float exponent) {
   return exponent > 0.0 ? pow(saturate(cosine), exponent) : 1.0;
 }
+// [specular-power]
 
 // [phong]
 // Lecture, "Specular - Phong": (R . V)^alpha. R is the light mirrored about the normal:
@@ -53,6 +57,7 @@ vec3 blinn_phong_specular(vec3 normal, vec3 to_light, vec3 to_camera, float shin
 // [blinn-phong]
 
 // The specular term of whichever model the option chose.
+// [specular-term]
 vec3 specular_term(vec3 normal, vec3 to_light, vec3 to_camera, vec3 radiance) {
   if (u_specular_model == SPECULAR_BLINN_PHONG) {
     return blinn_phong_specular(normal, to_light, to_camera, u_shininess * u_blinn_exponent_scale,
@@ -60,6 +65,7 @@ vec3 specular_term(vec3 normal, vec3 to_light, vec3 to_camera, vec3 radiance) {
   }
   return phong_specular(normal, to_light, to_camera, u_shininess, radiance, u_surface_color);
 }
+// [specular-term]
 
 // One light's diffuse + specular (the part of the lecture's sum inside the parentheses), before
 // attenuation and the spot cone, which chapters 07 and 08 multiply in.

@@ -41,6 +41,7 @@ float light_attenuation(Light light, float d) {
 // directional light has no position, hence no distance, and never attenuates (lecture, "Can't
 // attenuate directional"). A light exactly at the surface point has no direction: to_light is
 // zero (safe_normalize), so N.L = 0 and the point gets no diffuse light instead of a NaN.
+// [light-arrival]
 float light_arrival(Light light, vec3 position, out vec3 to_light) {
   if (light.type == LIGHT_TYPE_DIRECTIONAL) {
     to_light = -light.direction;
@@ -50,6 +51,7 @@ float light_arrival(Light light, vec3 position, out vec3 to_light) {
   to_light = safe_normalize(offset);
   return light_attenuation(light, length(offset));
 }
+// [light-arrival]
 
 // What one light adds at a point: (diffuse + specular) * attenuation (lecture, "Applying
 // attenuation"). LIGHT_FACTOR is the per-light scale: this chapter's light_arrival, or a
@@ -59,6 +61,7 @@ float light_arrival(Light light, vec3 position, out vec3 to_light) {
 #endif
 
 // Ambient + every light, the lecture's "Total light for a single pixel".
+// [total-lighting]
 vec3 total_lighting(vec3 normal, vec3 position) {
   vec3 to_camera = safe_normalize(u_camera_position - position);
   vec3 total = ambient_term(u_ambient_color, u_surface_color);
@@ -70,3 +73,4 @@ vec3 total_lighting(vec3 normal, vec3 position) {
   }
   return total;
 }
+// [total-lighting]

@@ -21,6 +21,7 @@ float spot_amount(vec3 to_light, vec3 spot_direction, float spot_falloff) {
 
 // Attenuation, times the cone for spot lights (the lecture multiplies both into diffuse and
 // specular). A spot at the surface point has to_light = 0, so its cone, too, gives 0.
+// [spot-arrival]
 float spot_arrival(Light light, vec3 position, out vec3 to_light) {
   float factor = light_arrival(light, position, to_light);
   if (light.type == LIGHT_TYPE_SPOT) {
@@ -28,3 +29,4 @@ float spot_arrival(Light light, vec3 position, out vec3 to_light) {
   }
   return factor;
 }
+// [spot-arrival]
