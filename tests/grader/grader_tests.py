@@ -104,9 +104,11 @@ def test_failures(grader, work):
     edit(sub / "03_inverse_transpose/normal_matrix.cpp", "const float det =", "const float det = oops +")
     edit(sub / "02_smooth_normals/smooth.frag", "vec3 normal = normalize(v_normal);",
          "vec3 normal = normalize(v_normal)")
+    # Mesa's llvmpipe caps a loop at 65535 iterations, so "endless" needs a heavy body to hang.
+    heavy = "".join(f"    x = sin(x * 1.3 + {i}.0) + 2.0;\n" for i in range(64))
     edit(sub / "05_lambert/diffuse.glsl", "  return saturate(dot(normal, to_light))",
-         "  float x = radiance.r + 1.0;\n  while (x > 0.0) x += 1.0;\n"
-         "  return saturate(dot(normal, to_light))")
+         "  float x = radiance.r + 1.0;\n  while (x > 0.0) {\n" + heavy + "  }\n"
+         "  return min(x, 1.0) * saturate(dot(normal, to_light))")
     edit(sub / "04_ambient/ambient.glsl", "return ambient_color * surface_color;",
          "float zero = surface_color.r - surface_color.r;\n  return vec3(zero / zero);")
     (sub / "06_phong/specular.glsl").unlink()

@@ -259,8 +259,14 @@ class Grader {
                                      request_.seconds_per_render);
     CaseResult result = new_case(c);
     if (!run.succeeded()) {
+      // The chapter's own one-line error (a shader's file:line, say) names the student's file.
+      result.details = compiler_messages(run.output, shaders_[c.chapter],
+                                         submitted_from(c.chapter));
       result.message = "the render " + run.describe(request_.seconds_per_render);
-      result.details = run.output;
+      if (const std::string first = result.details.substr(0, result.details.find('\n'));
+          !first.empty()) {
+        result.message += ": " + first;
+      }
       return result;
     }
     Image actual;
