@@ -45,8 +45,14 @@ void LitObjects::load(const shadelab::Scene& scene) {
 
 void LitObjects::draw(const shadelab::ShaderProgram& program, const shadelab::Frame& frame) const {
   program.use();
-  program.set("u_ambient_color", frame.scene.view.ambient);
   set_lights(program, frame.scene.view.lights);
+  draw_without_lights(program, frame);
+}
+
+void LitObjects::draw_without_lights(const shadelab::ShaderProgram& program,
+                                     const shadelab::Frame& frame) const {
+  program.use();
+  program.set("u_ambient_color", frame.scene.view.ambient);
   shadelab::draw_objects(program, frame, meshes_, [&](std::size_t i) {
     program.set("u_normal_matrix", normal_matrices_[i]);
   });

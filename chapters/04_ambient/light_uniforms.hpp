@@ -31,6 +31,10 @@ class LitObjects {
   void load(const shadelab::Scene& scene);
   // Sets u_ambient_color, the lights and per object u_normal_matrix, then draws every object.
   void draw(const shadelab::ShaderProgram& program, const shadelab::Frame& frame) const;
+  // The same without the light uniforms, for a chapter that sends its lights another way
+  // (chapter 09's uniform buffer).
+  void draw_without_lights(const shadelab::ShaderProgram& program,
+                           const shadelab::Frame& frame) const;
 
  private:
   std::vector<shadelab::GpuMesh> meshes_;

@@ -2,6 +2,11 @@
 // uniform buffer). Chapters 04-08 include this file; light_uniforms.cpp fills it from the view.
 #include "light_type.h"
 
+// Chapter 09 declares its own Light (std140, in a uniform buffer) with the fields that chapters
+// 05-08 read, defines LIGHTS_DECLARED and includes their files: they then run on its buffer.
+#ifndef LIGHTS_DECLARED
+#define LIGHTS_DECLARED
+
 #ifndef MAX_LIGHTS
 #define MAX_LIGHTS 16
 #endif
@@ -21,3 +26,7 @@ struct Light {
 
 uniform Light u_lights[MAX_LIGHTS];
 uniform int u_light_count;  // how many of u_lights are in use
+
+// Whether the view gave the light a range (chapter 09 stores this differently).
+bool light_has_range(Light light) { return light.has_range; }
+#endif

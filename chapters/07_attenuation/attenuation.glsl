@@ -31,7 +31,7 @@ float range_attenuation(float d, float range) {
 // Which curve a positioned light uses: range-based when it has a range (unless the option asks
 // for the classic curve), classic otherwise.
 float light_attenuation(Light light, float d) {
-  if (light.has_range && u_attenuation_mode == ATTENUATION_RANGE) {
+  if (light_has_range(light) && u_attenuation_mode == ATTENUATION_RANGE) {
     return range_attenuation(d, light.range);
   }
   return classic_attenuation(d, light.linear, light.quadratic);

@@ -1,8 +1,18 @@
 // Chapter 07's curves on the CPU, the same arithmetic as attenuation.glsl (for the unit tests and
-// the window's plot).
+// the window's plot), and the program options that chapters 07-09 share.
 #pragma once
 
+#include "common/options.hpp"
+#include "common/shader_program.hpp"
+
 namespace lesson {
+
+// The options of every chapter that shades with attenuation.glsl: the curve, and chapter 06's
+// specular model. Chapters 08 and 09 declare and set them through these, so that they stay one.
+void declare_attenuation_options(shadelab::OptionSet& options);
+// Sets u_attenuation_mode, u_specular_model and u_blinn_exponent_scale on `program` (in use).
+void set_attenuation_options(const shadelab::ShaderProgram& program,
+                             const shadelab::Options& options);
 
 // Lecture: 1 / (1 + a d + b d^2); 1 at d = 0, never 0.
 float classic_attenuation(float d, float linear, float quadratic);

@@ -16,10 +16,7 @@ namespace {
 class Attenuation final : public shadelab::Lesson {
  public:
   void declare(shadelab::OptionSet& options) override {
-    options.add_choice("attenuation", {"range", "classic"},
-                       "range: lights with a range fade to 0 there; classic: 1/(1 + a d + b d^2) "
-                       "for every light");
-    options.add_choice("specular", {"phong", "blinn_phong"}, "the specular model of chapter 06");
+    lesson::declare_attenuation_options(options);
   }
 
   void setup(shadelab::ShaderLibrary& shaders, const shadelab::Scene& scene) override {
@@ -30,9 +27,7 @@ class Attenuation final : public shadelab::Lesson {
 
   void draw(const shadelab::Frame& frame) override {
     program_->use();  // the setters below act on the program in use
-    program_->set("u_attenuation_mode", frame.options.is("attenuation", "classic") ? 1 : 0);
-    program_->set("u_specular_model", frame.options.is("specular", "blinn_phong") ? 1 : 0);
-    program_->set("u_blinn_exponent_scale", 4.0F);
+    lesson::set_attenuation_options(*program_, frame.options);
     objects_.draw(*program_, frame);
   }
 

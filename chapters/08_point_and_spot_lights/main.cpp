@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "04_ambient/light_uniforms.hpp"
+#include "07_attenuation/attenuation.hpp"
 #include "common/lesson.hpp"
 
 namespace {
@@ -10,8 +11,7 @@ namespace {
 class PointAndSpotLights final : public shadelab::Lesson {
  public:
   void declare(shadelab::OptionSet& options) override {
-    options.add_choice("attenuation", {"range", "classic"}, "chapter 07's curve choice");
-    options.add_choice("specular", {"phong", "blinn_phong"}, "chapter 06's specular model");
+    lesson::declare_attenuation_options(options);  // chapter 07's, unchanged
   }
 
   void setup(shadelab::ShaderLibrary& shaders, const shadelab::Scene& scene) override {
@@ -21,9 +21,7 @@ class PointAndSpotLights final : public shadelab::Lesson {
 
   void draw(const shadelab::Frame& frame) override {
     program_->use();  // the setters below act on the program in use
-    program_->set("u_attenuation_mode", frame.options.is("attenuation", "classic") ? 1 : 0);
-    program_->set("u_specular_model", frame.options.is("specular", "blinn_phong") ? 1 : 0);
-    program_->set("u_blinn_exponent_scale", 4.0F);
+    lesson::set_attenuation_options(*program_, frame.options);
     objects_.draw(*program_, frame);
   }
 
