@@ -18,7 +18,7 @@ using namespace shadelab;
 namespace {
 
 struct Mutation {
-  std::string file;     // a shader file name in the chapter's folder
+  std::string file;     // a shader file in the chapter's folder, or "NN_name/file" of another
   std::string find;     // text that must occur exactly once in it
   std::string replace;  // what it becomes
 };
@@ -44,14 +44,20 @@ void apply_mutation(const Mutation& mutation, const fs::path& chapter_dir, const
                     fs::copy_options::overwrite_existing);
     }
   }
-  std::string text = read_text(chapter_dir / mutation.file);
+  // A file with a folder ("07_attenuation/attenuation.glsl") is an earlier chapter's, which this
+  // chapter includes by that name: the copy goes to the same name under `folder`, searched first.
+  const fs::path file = mutation.file;
+  const fs::path source =
+      file.has_parent_path() ? chapter_dir.parent_path() / file : chapter_dir / file;
+  std::string text = read_text(source);
   const auto at = text.find(mutation.find);
   if (at == std::string::npos || text.find(mutation.find, at + 1) != std::string::npos) {
     throw Error("mutation: '" + mutation.find + "' must occur exactly once in " + mutation.file +
                 " (did the shader change? update the mutation)");
   }
   text.replace(at, mutation.find.size(), mutation.replace);
-  std::ofstream(folder / mutation.file) << text;
+  fs::create_directories((folder / file).parent_path());
+  std::ofstream(folder / file) << text;
 }
 
 }  // namespace
