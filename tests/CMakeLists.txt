@@ -86,6 +86,29 @@ function(shadelab_expect_mismatch name chapter view file find replace)
 endfunction()
 include(${CMAKE_CURRENT_SOURCE_DIR}/mismatches.cmake)
 
+# --- chapter 09: the std140 layout as the driver sees it, against the C++ offsetof values -------
+set(LIGHT_BLOCK ${SHADELAB_CHAPTERS_DIR}/09_light_structs/light_block.glsl)
+set(COMMON_SHADERS ${PROJECT_SOURCE_DIR}/common/shaders)
+add_executable(light_layout_check light_layout_check.cpp)
+target_link_libraries(light_layout_check PRIVATE shadelab_common lesson_09_light_structs
+                                                 shadelab_warnings)
+add_test(NAME layout/09_light_structs COMMAND light_layout_check ${LIGHT_BLOCK} ${COMMON_SHADERS})
+# The same check must fail on a broken copy: (1) the padding field dropped from the GLSL struct,
+# (2) the lecture's HLSL order, an int before a vec3, which std140 pads differently.
+function(shadelab_expect_layout_failure name find replace expect)
+  add_test(NAME layout/09_light_structs/${name}
+           COMMAND ${CMAKE_COMMAND} -DCHECK=$<TARGET_FILE:light_layout_check>
+                   -DBLOCK=${LIGHT_BLOCK} -DSHADERS=${COMMON_SHADERS}
+                   -DOUT=${TEST_OUTPUT}/layout/${name} -DFIND=${find} -DREPLACE=${replace}
+                   -DEXPECT=${expect} -P ${CMAKE_CURRENT_SOURCE_DIR}/light_layout_mutated.cmake)
+endfunction()
+shadelab_expect_layout_failure(padding_dropped "float padding<semicolon>" ""
+                               "padding exists in C++")
+shadelab_expect_layout_failure(hlsl_order "struct Light {" "struct Light { int hlsl_type<semicolon>"
+                               "direction is at offset 16 in GLSL")
+set_tests_properties(layout/09_light_structs layout/09_light_structs/padding_dropped
+                     layout/09_light_structs/hlsl_order PROPERTIES LABELS "09_light_structs;layout")
+
 # --- bad input: a clear one-line message and the documented exit code ----------------------------
 include(${CMAKE_CURRENT_SOURCE_DIR}/errors.cmake)
 

@@ -1,0 +1,60 @@
+#include "09_light_structs/light_buffer.hpp"
+
+#include <cstring>
+#include <string>
+
+#include "common/error.hpp"
+
+namespace lesson {
+
+Light pack_light(const shadelab::LightSpec& spec) {
+  Light light{};
+  light.direction = spec.direction;
+  light.type = static_cast<std::int32_t>(spec.type);
+  light.position = spec.position;
+  // The view allows range 0 (a light that reaches nothing), so "none" needs its own value.
+  light.range = spec.range.value_or(-1.0F);
+  light.color = spec.color;
+  light.intensity = spec.intensity;
+  light.linear = spec.linear;
+  light.quadratic = spec.quadratic;
+  light.spot_falloff = spec.spot_falloff;
+  light.padding = 0.0F;
+  return light;
+}
+
+LightBlock pack_lights(const std::vector<shadelab::LightSpec>& lights) {
+  if (lights.size() > static_cast<std::size_t>(kMaxBufferLights)) {
+    throw shadelab::Error("this chapter draws at most " + std::to_string(kMaxBufferLights) +
+                          " lights (MAX_LIGHTS in light_block.glsl); the view has " +
+                          std::to_string(lights.size()));
+  }
+  LightBlock block{};
+  block.count = static_cast<std::int32_t>(lights.size());
+  for (std::size_t i = 0; i < lights.size(); ++i) block.lights.at(i) = pack_light(lights[i]);
+  return block;
+}
+
+LightBuffer::LightBuffer() {
+  glGenBuffers(1, &id_);
+  glBindBuffer(GL_UNIFORM_BUFFER, id_);
+  glBufferData(GL_UNIFORM_BUFFER, sizeof(LightBlock), nullptr, GL_DYNAMIC_DRAW);
+  glBindBuffer(GL_UNIFORM_BUFFER, 0);
+}
+
+LightBuffer::~LightBuffer() { glDeleteBuffers(1, &id_); }
+
+void LightBuffer::upload(const std::vector<shadelab::LightSpec>& lights) {
+  const LightBlock block = pack_lights(lights);
+  // The structs have no implicit padding (the static_asserts), so comparing bytes is exact.
+  if (!has_sent_ || std::memcmp(&block, &sent_, sizeof(block)) != 0) {
+    glBindBuffer(GL_UNIFORM_BUFFER, id_);
+    glBufferSubData(GL_UNIFORM_BUFFER, 0, sizeof(block), &block);
+    glBindBuffer(GL_UNIFORM_BUFFER, 0);
+    sent_ = block;
+    has_sent_ = true;
+  }
+  glBindBufferBase(GL_UNIFORM_BUFFER, kLightBlockBinding, id_);
+}
+
+}  // namespace lesson
