@@ -59,3 +59,17 @@ shadelab_expect_mismatch(spot_axis_reversed 08_point_and_spot_lights spot_cone_e
 # 08: the cone's cosine without its falloff exponent (every spot as wide as falloff 1).
 shadelab_expect_mismatch(spot_falloff_ignored 08_point_and_spot_lights spot_falloffs spot.glsl
   "return specular_power(cos_angle, spot_falloff);" "return cos_angle;")
+# 09: a field in the GLSL struct that C++ does not write: the fields after it and every light
+# after the first (the stride grows to 80 bytes) are read from the wrong bytes. (Dropping the
+# trailing pad changes no std140 offset, so no image shows it; light_layout_check catches it.)
+shadelab_expect_mismatch(extra_glsl_field 09_light_structs many_lights light_block.glsl
+  "float linear" "float extra, linear")
+# 09: "no range" read as range 0 (light_has_range wrong), so the classic lights go dark.
+shadelab_expect_mismatch(range_sign_ignored 09_light_structs many_lights light_block.glsl
+  "return light.range >= 0.0;" "return true;")
+# 09: the loop stopping one light short (the last light of the buffer never drawn).
+shadelab_expect_mismatch(loop_one_short 09_light_structs many_lights
+  07_attenuation/attenuation.glsl "i < u_light_count;" "i < u_light_count - 1;")
+# 09: the wrong type constant: spots tested as LIGHT_TYPE_POINT, so the cone shapes point lights.
+shadelab_expect_mismatch(wrong_type_constant 09_light_structs many_lights
+  08_point_and_spot_lights/spot.glsl "light.type == LIGHT_TYPE_SPOT" "light.type == LIGHT_TYPE_POINT")

@@ -7,12 +7,14 @@
 
 #include <cmath>
 #include <initializer_list>
+#include <vector>
 
 #include "04_ambient/light_uniforms.hpp"
 #include "05_lambert/lambert.hpp"
 #include "06_phong/phong.hpp"
 #include "07_attenuation/attenuation.hpp"
 #include "08_point_and_spot_lights/spot.hpp"
+#include "09_light_structs/light_buffer.hpp"
 
 namespace {
 
@@ -129,5 +131,56 @@ TEST_SUITE("08_point_and_spot_lights") {
   }
   TEST_CASE("behind the spot nothing arrives, for any falloff above 0") {
     CHECK(lesson::spot_amount({0, -1, 0}, down, 1.0F) == 0.0F);
+  }
+}
+
+TEST_SUITE("09_light_structs") {
+  TEST_CASE("a spot light packs field by field, its type as LIGHT_TYPE_SPOT") {
+    shadelab::LightSpec spec;
+    spec.type = shadelab::LightType::spot;
+    spec.color = {0.5F, 0.25F, 1.0F};
+    spec.intensity = 2.0F;
+    spec.direction = {0.0F, 0.0F, -1.0F};
+    spec.position = {1.0F, 2.0F, 3.0F};
+    spec.range = 4.0F;
+    spec.linear = 0.5F;
+    spec.quadratic = 0.25F;
+    spec.spot_falloff = 16.0F;
+    const lesson::Light light = lesson::pack_light(spec);
+    CHECK(light.type == LIGHT_TYPE_SPOT);
+    CHECK(near(light.color, spec.color));
+    CHECK(light.intensity == 2.0F);
+    CHECK(near(light.direction, spec.direction));
+    CHECK(near(light.position, spec.position));
+    CHECK(light.range == 4.0F);
+    CHECK(light.linear == 0.5F);
+    CHECK(light.quadratic == 0.25F);
+    CHECK(light.spot_falloff == 16.0F);
+    CHECK(light.padding == 0.0F);
+  }
+  TEST_CASE("no range packs as a negative range; range 0 stays 0 (a light that reaches nothing)") {
+    shadelab::LightSpec spec;
+    spec.type = shadelab::LightType::point;
+    CHECK(lesson::pack_light(spec).range < 0.0F);
+    spec.range = 0.0F;
+    CHECK(lesson::pack_light(spec).range == 0.0F);
+  }
+  TEST_CASE("the block holds the count and the lights in order, the rest zero") {
+    std::vector<shadelab::LightSpec> lights(3);
+    lights[1].type = shadelab::LightType::point;
+    lights[2].type = shadelab::LightType::spot;
+    const lesson::LightBlock block = lesson::pack_lights(lights);
+    CHECK(block.count == 3);
+    CHECK(block.lights[0].type == LIGHT_TYPE_DIRECTIONAL);
+    CHECK(block.lights[1].type == LIGHT_TYPE_POINT);
+    CHECK(block.lights[2].type == LIGHT_TYPE_SPOT);
+    CHECK(block.lights[3].intensity == 0.0F);
+  }
+  TEST_CASE("more lights than the buffer holds is an error, not a silent cut") {
+    const std::vector<shadelab::LightSpec> lights(lesson::kMaxBufferLights + 1);
+    CHECK_THROWS_WITH(static_cast<void>(lesson::pack_lights(lights)),
+                      doctest::Contains("at most 64 lights"));
+    CHECK_NOTHROW(static_cast<void>(lesson::pack_lights(
+        std::vector<shadelab::LightSpec>(lesson::kMaxBufferLights))));
   }
 }
