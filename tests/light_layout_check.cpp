@@ -33,18 +33,21 @@ std::vector<Member> expected_members() {
   using lesson::LightBlock;
   const std::size_t first = offsetof(LightBlock, lights);
   std::vector<Member> members = {{"u_light_count", offsetof(LightBlock, count)}};
-  const std::vector<Member> fields = {
-      {"direction", offsetof(Light, direction)}, {"type", offsetof(Light, type)},
-      {"position", offsetof(Light, position)},   {"range", offsetof(Light, range)},
-      {"color", offsetof(Light, color)},         {"intensity", offsetof(Light, intensity)},
-      {"linear", offsetof(Light, linear)},       {"quadratic", offsetof(Light, quadratic)},
-      {"spot_falloff", offsetof(Light, spot_falloff)}, {"padding", offsetof(Light, padding)}};
+  const std::vector<Member> fields = {{"direction", offsetof(Light, direction)},
+                                      {"type", offsetof(Light, type)},
+                                      {"position", offsetof(Light, position)},
+                                      {"range", offsetof(Light, range)},
+                                      {"color", offsetof(Light, color)},
+                                      {"intensity", offsetof(Light, intensity)},
+                                      {"linear", offsetof(Light, linear)},
+                                      {"quadratic", offsetof(Light, quadratic)},
+                                      {"spot_falloff", offsetof(Light, spot_falloff)},
+                                      {"padding", offsetof(Light, padding)}};
   // The first, second and last element: the second one checks the array stride.
   for (const int element : {0, 1, lesson::kMaxBufferLights - 1}) {
     for (const Member& field : fields) {
       members.push_back({"u_lights[" + std::to_string(element) + "]." + field.name,
-                         first + sizeof(Light) * static_cast<std::size_t>(element) +
-                             field.offset});
+                         first + sizeof(Light) * static_cast<std::size_t>(element) + field.offset});
     }
   }
   return members;

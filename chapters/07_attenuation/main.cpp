@@ -33,10 +33,9 @@ class Attenuation final : public shadelab::Lesson {
 
   // Both curves for the first positioned light, over twice its range (or 10 units without one).
   void panel(shadelab::Scene& scene) override {
-    const auto light = std::find_if(scene.view.lights.begin(), scene.view.lights.end(),
-                                    [](const shadelab::LightSpec& l) {
-                                      return l.type != shadelab::LightType::directional;
-                                    });
+    const auto light = std::find_if(
+        scene.view.lights.begin(), scene.view.lights.end(),
+        [](const shadelab::LightSpec& l) { return l.type != shadelab::LightType::directional; });
     if (light == scene.view.lights.end()) return;
     const float range = light->range.value_or(0.0F);
     const float span = range > 0.0F ? 2.0F * range : 10.0F;
@@ -48,8 +47,8 @@ class Attenuation final : public shadelab::Lesson {
       ranged[i] = lesson::range_attenuation(d, range);
     }
     ImGui::Text("Attenuation of the first point/spot light, d = 0 .. %.1f", double{span});
-    ImGui::PlotLines("classic", classic.data(), static_cast<int>(classic.size()), 0, nullptr,
-                     0.0F, 1.0F, ImVec2(0.0F, 60.0F));
+    ImGui::PlotLines("classic", classic.data(), static_cast<int>(classic.size()), 0, nullptr, 0.0F,
+                     1.0F, ImVec2(0.0F, 60.0F));
     ImGui::PlotLines("range", ranged.data(), static_cast<int>(ranged.size()), 0, nullptr, 0.0F,
                      1.0F, ImVec2(0.0F, 60.0F));
   }

@@ -42,7 +42,9 @@ LightBuffer::LightBuffer() {
   glBindBuffer(GL_UNIFORM_BUFFER, 0);
 }
 
-LightBuffer::~LightBuffer() { glDeleteBuffers(1, &id_); }
+LightBuffer::~LightBuffer() {
+  glDeleteBuffers(1, &id_);
+}
 
 void LightBuffer::upload(const std::vector<shadelab::LightSpec>& lights) {
   const LightBlock block = pack_lights(lights);

@@ -1,7 +1,6 @@
 // Chapters 04-09: each lighting formula on values worked out by hand. The C++ functions mirror
 // the shaders' GLSL line for line, so a formula is checked once here and once by the goldens.
 #include <doctest/doctest.h>
-
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
@@ -122,8 +121,7 @@ TEST_SUITE("08_point_and_spot_lights") {
   }
   TEST_CASE("30 degrees off the axis with falloff 2 gives cos^2 30 = 0.75") {
     const float a = glm::radians(30.0F);
-    CHECK(lesson::spot_amount({std::sin(a), std::cos(a), 0}, down, 2.0F) ==
-          doctest::Approx(0.75F));
+    CHECK(lesson::spot_amount({std::sin(a), std::cos(a), 0}, down, 2.0F) == doctest::Approx(0.75F));
   }
   TEST_CASE("outside the cone with a high falloff almost nothing arrives") {
     const float a = glm::radians(40.0F);
@@ -180,7 +178,7 @@ TEST_SUITE("09_light_structs") {
     const std::vector<shadelab::LightSpec> lights(lesson::kMaxBufferLights + 1);
     CHECK_THROWS_WITH(static_cast<void>(lesson::pack_lights(lights)),
                       doctest::Contains("at most 64 lights"));
-    CHECK_NOTHROW(static_cast<void>(lesson::pack_lights(
-        std::vector<shadelab::LightSpec>(lesson::kMaxBufferLights))));
+    CHECK_NOTHROW(static_cast<void>(
+        lesson::pack_lights(std::vector<shadelab::LightSpec>(lesson::kMaxBufferLights))));
   }
 }
