@@ -105,7 +105,7 @@ endfunction()
 shadelab_expect_layout_failure(padding_dropped "float padding<semicolon>" ""
                                "padding exists in C++")
 shadelab_expect_layout_failure(hlsl_order "struct Light {" "struct Light { int hlsl_type<semicolon>"
-                               "direction is at offset 16 in GLSL")
+                               "u_lights[0].direction is at offset 32 in GLSL")
 set_tests_properties(layout/09_light_structs layout/09_light_structs/padding_dropped
                      layout/09_light_structs/hlsl_order PROPERTIES LABELS "09_light_structs;layout")
 
