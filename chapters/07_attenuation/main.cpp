@@ -16,10 +16,7 @@ namespace {
 class Attenuation final : public shadelab::Lesson {
  public:
   void declare(shadelab::OptionSet& options) override {
-    options.add_choice("attenuation", {"range", "classic"},
-                       "range: lights with a range fade to 0 there; classic: 1/(1 + a d + b d^2) "
-                       "for every light");
-    options.add_choice("specular", {"phong", "blinn_phong"}, "the specular model of chapter 06");
+    lesson::declare_attenuation_options(options);
   }
 
   void setup(shadelab::ShaderLibrary& shaders, const shadelab::Scene& scene) override {
@@ -30,18 +27,15 @@ class Attenuation final : public shadelab::Lesson {
 
   void draw(const shadelab::Frame& frame) override {
     program_->use();  // the setters below act on the program in use
-    program_->set("u_attenuation_mode", frame.options.is("attenuation", "classic") ? 1 : 0);
-    program_->set("u_specular_model", frame.options.is("specular", "blinn_phong") ? 1 : 0);
-    program_->set("u_blinn_exponent_scale", 4.0F);
+    lesson::set_attenuation_options(*program_, frame.options);
     objects_.draw(*program_, frame);
   }
 
   // Both curves for the first positioned light, over twice its range (or 10 units without one).
   void panel(shadelab::Scene& scene) override {
-    const auto light = std::find_if(scene.view.lights.begin(), scene.view.lights.end(),
-                                    [](const shadelab::LightSpec& l) {
-                                      return l.type != shadelab::LightType::directional;
-                                    });
+    const auto light = std::find_if(
+        scene.view.lights.begin(), scene.view.lights.end(),
+        [](const shadelab::LightSpec& l) { return l.type != shadelab::LightType::directional; });
     if (light == scene.view.lights.end()) return;
     const float range = light->range.value_or(0.0F);
     const float span = range > 0.0F ? 2.0F * range : 10.0F;
@@ -53,8 +47,8 @@ class Attenuation final : public shadelab::Lesson {
       ranged[i] = lesson::range_attenuation(d, range);
     }
     ImGui::Text("Attenuation of the first point/spot light, d = 0 .. %.1f", double{span});
-    ImGui::PlotLines("classic", classic.data(), static_cast<int>(classic.size()), 0, nullptr,
-                     0.0F, 1.0F, ImVec2(0.0F, 60.0F));
+    ImGui::PlotLines("classic", classic.data(), static_cast<int>(classic.size()), 0, nullptr, 0.0F,
+                     1.0F, ImVec2(0.0F, 60.0F));
     ImGui::PlotLines("range", ranged.data(), static_cast<int>(ranged.size()), 0, nullptr, 0.0F,
                      1.0F, ImVec2(0.0F, 60.0F));
   }
