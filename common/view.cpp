@@ -345,3 +345,60 @@ View load_view(const fs::path& file, const OptionSet& chapter_options) {
 }
 
 }  // namespace shadelab
+
+namespace shadelab {
+namespace {
+
+nlohmann::json to_json(const glm::vec3& v) { return {v.x, v.y, v.z}; }
+
+nlohmann::json to_json(const OptionValue& value) {
+  return std::visit([](const auto& v) { return nlohmann::json(v); }, value);
+}
+
+}  // namespace
+
+std::string view_to_json(const View& view) {
+  using Json = nlohmann::ordered_json;
+  Json json;
+  const Camera& camera = view.camera;
+  json["camera"] = {{"position", to_json(camera.position)}, {"target", to_json(camera.target)},
+                    {"up", to_json(camera.up)}, {"fov_y", camera.fov_y_degrees},
+                    {"near", camera.near_plane}, {"far", camera.far_plane}};
+  json["background"] = to_json(view.background);
+  json["ambient"] = to_json(view.ambient);
+  json["objects"] = Json::array();
+  for (const ObjectSpec& object : view.objects) {
+    Json item = {{"mesh", object.obj_path.empty() ? object.mesh : object.obj_path.string()},
+                 {"position", to_json(object.transform.position)},
+                 {"rotation", to_json(object.transform.rotation_degrees)},
+                 {"scale", to_json(object.transform.scale)},
+                 {"color", to_json(object.color)},
+                 {"shininess", object.shininess}};
+    if (object.obj_path.empty() && object.mesh != "cube") item["segments"] = object.segments;
+    json["objects"].push_back(item);
+  }
+  json["lights"] = Json::array();
+  static const char* const kTypes[] = {"directional", "point", "spot"};
+  for (const LightSpec& light : view.lights) {
+    Json item = {{"type", kTypes[static_cast<int>(light.type)]},
+                 {"color", to_json(light.color)},
+                 {"intensity", light.intensity}};
+    if (light.type != LightType::point) item["direction"] = to_json(light.direction);
+    if (light.type != LightType::directional) {
+      item["position"] = to_json(light.position);
+      if (light.range) item["range"] = *light.range;
+      item["linear"] = light.linear;
+      item["quadratic"] = light.quadratic;
+    }
+    if (light.type == LightType::spot) item["spot_falloff"] = light.spot_falloff;
+    json["lights"].push_back(item);
+  }
+  json["options"] = Json::object();
+  for (const auto& [name, value] : view.options.values()) json["options"][name] = to_json(value);
+  if (view.split) {
+    json["options"][view.split->option] = {to_json(view.split->left), to_json(view.split->right)};
+  }
+  return json.dump(2) + "\n";
+}
+
+}  // namespace shadelab

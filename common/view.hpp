@@ -63,4 +63,8 @@ View load_view(const std::filesystem::path& file, const OptionSet& chapter_optio
 View parse_view(const std::string& text, const std::filesystem::path& file,
                 const OptionSet& chapter_options);
 
+// The view as view-file JSON that parse_view() reads back to the same view (OBJ paths become
+// absolute). The window saves what is on screen with it, and renders the solution from it.
+std::string view_to_json(const View& view);
+
 }  // namespace shadelab

@@ -166,6 +166,9 @@ def test_mutations(grader, work):
         code, report, output = grade(grader, *[c["chapter"] for c in batch], "--submission", sub,
                                      "--timeout", "10", out=work / f"round{i}/out")
         outputs += output
+        if report is None:
+            checks.expect(False, f"round {i}: the grader wrote no report (exit {code})")
+            continue
         for case in batch:
             result = chapter(report, case["chapter"])
             caught = result["score"] < 1.0

@@ -1,0 +1,38 @@
+// Exercise 09: lay out the Light struct for std140.
+// Chapter 09: every light in one std140 uniform block. The same fields, in the same order and
+// at the same offsets, as lesson::Light in light_buffer.hpp; tests/light_layout_check.cpp asks
+// the driver for the offsets and compares them with the C++ offsetof values.
+#include "light_type.h"
+
+#define MAX_LIGHTS 64
+
+// TODO(exercise 09): this struct is in the lecture's HLSL order, and std140 does not pack it
+// the way HLSL's cbuffer rules do. Reorder it (and pad it) so that every field sits at the
+// offset of the same field in lesson::Light (light_buffer.hpp), 64 bytes in all.
+// Hint: std140 aligns a vec3 to 16 bytes, and a float after a vec3 fills its last 4 bytes.
+struct Light {
+  int type;
+  vec3 direction;
+  float range;
+  vec3 position;
+  float intensity;
+  vec3 color;
+  float spot_falloff;
+  float linear;
+  float quadratic;
+  float padding;
+};
+
+// One buffer for all lights, bound to a binding point (light_buffer.cpp): the C++ side writes
+// the whole array with one call instead of ten glUniform calls per light.
+layout(std140) uniform LightBlock {
+  int u_light_count;  // offset 0; the array starts at 16, a struct's std140 alignment
+  Light u_lights[MAX_LIGHTS];
+};
+
+// Chapter 07's attenuation asks whether the light has a range; here a negative range says not.
+bool light_has_range(Light light) { return light.range >= 0.0; }
+
+// Chapters 05-08's shader files now use this Light and this block instead of the plain
+// uniforms of 04_ambient/lights.glsl.
+#define LIGHTS_DECLARED
