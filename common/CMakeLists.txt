@@ -26,3 +26,4 @@ target_compile_definitions(shadelab_common PUBLIC
 set_source_files_properties(${IMGUI_OPENGL3_BACKEND} PROPERTIES
   COMPILE_DEFINITIONS IMGUI_IMPL_OPENGL_LOADER_CUSTOM
   COMPILE_OPTIONS "-include;glad/gl.h;-w")
+add_subdirectory(reference)

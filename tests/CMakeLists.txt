@@ -116,3 +116,11 @@ add_test(NAME book/chromium
                  --site ${BOOK_OUT})
 set_tests_properties(book/chromium PROPERTIES LABELS "book" FIXTURES_REQUIRED book_site
                      SKIP_RETURN_CODE 77)
+
+# --- accuracy against the double-precision CPU reference (common/reference/) -------------------
+# Every golden view, rendered by its chapter and by the reference; the bounds per chapter are
+# measured and justified in tests/README.md ("Accuracy against the reference").
+add_executable(reference_check reference_check.cpp)
+target_link_libraries(reference_check PRIVATE shadelab_reference CLI11::CLI11 shadelab_warnings)
+set_target_properties(reference_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+include(${CMAKE_CURRENT_SOURCE_DIR}/reference_bounds.cmake)

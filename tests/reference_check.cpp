@@ -1,0 +1,71 @@
+// reference_check: renders a view with a chapter executable and with the CPU reference renderer
+// (common/reference/) and prints how far apart they are; with bounds, fails beyond them.
+//   reference_check --exe build/bin/05_lambert --view V.json [--size 256x256]
+//                   [--reference ref.pfm] [--error err.png] [--max-8bit B] [--p99-8bit P]
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "common/error.hpp"
+#include "common/reference/chapter_render.hpp"
+#include "common/reference/error_metrics.hpp"
+
+using namespace shadelab;
+
+int main(int argc, char** argv) {
+  CLI::App app("Compares a chapter's render of a view with the double-precision reference");
+  std::string exe;
+  std::string view_path;
+  std::string size = "256x256";
+  std::string reference_out;
+  std::string error_out;
+  std::string render_out = "reference_check_render.pfm";
+  double max_8bit = -1.0;
+  double p99_8bit = -1.0;
+  bool approximate = false;
+  app.add_option("--exe", exe, "the chapter executable")->required();
+  app.add_option("--view", view_path, "the view file")->required();
+  app.add_option("--size", size, "WxH");
+  app.add_option("--render", render_out, "where the chapter's float render goes (.pfm)");
+  app.add_option("--reference", reference_out, "write the reference image (.pfm or .png)");
+  app.add_option("--error", error_out, "write the error image (.png): |difference| x 16, "
+                                       "magenta where not compared");
+  app.add_option("--max-8bit", max_8bit, "fail when the largest 8-bit difference exceeds this");
+  app.add_option("--p99-8bit", p99_8bit, "fail when the 99th percentile exceeds this");
+  app.add_flag("--include-approximate", approximate,
+               "also compare pixels rendered with an approximate option (flat, per-vertex, ...)");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    int width = 0;
+    int height = 0;
+    if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2 || width < 3 || height < 3) {
+      throw UsageError("--size: expected WxH, got " + size);
+    }
+    const std::string chapter = reference::chapter_of(exe);
+    const View view = reference::load_reference_view(view_path, chapter);
+    const Image render = reference::render_with_chapter(exe, view_path, width, height, render_out);
+    const reference::ReferenceImage ref = reference::render_reference(view, chapter, width, height);
+    const reference::ErrorMetrics metrics =
+        reference::compare_to_reference(render, ref, {approximate});
+    if (!reference_out.empty()) write_image(ref.to_image(), reference_out);
+    if (!error_out.empty()) write_image(metrics.error, error_out);
+    std::cout << chapter << " " << view_path << ": " << metrics.summary() << "\n";
+    bool ok = metrics.non_finite == 0 && metrics.compared > 0;
+    if (metrics.compared == 0) std::cout << "  nothing to compare (no interior pixel)\n";
+    if (max_8bit >= 0 && metrics.max_8bit > max_8bit) {
+      std::cout << "  FAIL: max 8-bit " << metrics.max_8bit << " > bound " << max_8bit << "\n";
+      ok = false;
+    }
+    if (p99_8bit >= 0 && metrics.p99_8bit > p99_8bit) {
+      std::cout << "  FAIL: p99 8-bit " << metrics.p99_8bit << " > bound " << p99_8bit << "\n";
+      ok = false;
+    }
+    return ok ? 0 : 1;
+  } catch (const UsageError& error) {
+    std::cerr << "reference_check: " << error.what() << "\n";
+    return 2;
+  } catch (const std::exception& error) {
+    std::cerr << "reference_check: " << error.what() << "\n";
+    return 1;
+  }
+}
