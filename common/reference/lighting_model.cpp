@@ -84,11 +84,11 @@ LightingModel lighting_model(const std::string& chapter, const Options& options)
   if (has("specular")) model.blinn_phong = options.is("specular", "blinn_phong");
   if (has("blinn_exponent") && options.is("blinn_exponent", "same")) model.blinn_scale = 1.0;
   if (has("attenuation")) model.classic_only = options.is("attenuation", "classic");
-  model.approximate = (has("normals") && options.is("normals", "flat")) ||
-                      (has("normal_matrix") && options.is("normal_matrix", "model")) ||
+  model.approximate = (has("normal_matrix") && options.is("normal_matrix", "model")) ||
                       (has("lighting") && options.is("lighting", "per_vertex"));
   // Chapter 01 is flat shading by definition: every face is one normal.
-  if (chapter_number(chapter) == 1) model.approximate = true;
+  model.flat_normals =
+      chapter_number(chapter) == 1 || (has("normals") && options.is("normals", "flat"));
   return model;
 }
 

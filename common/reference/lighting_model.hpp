@@ -36,6 +36,9 @@ struct LightingModel {
   // mat3(model), per-vertex lighting): the reference computes the exact answer instead, and the
   // accuracy tests do not hold such pixels to the bound.
   bool approximate = false;
+  // Flat normals (chapter 01, 02's normals=flat) are only approximate on curved shapes: on a
+  // cube, a plane or a mesh's own triangles one normal per face is the exact answer.
+  bool flat_normals = false;
 };
 
 // The options a chapter declares, mirrored here so that the reference reads the same view files

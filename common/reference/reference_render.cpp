@@ -142,7 +142,10 @@ ReferenceImage render_reference(const View& view, const std::string& chapter, in
       point.shininess = double{hit_object->spec->shininess};
       out.color[i] = shade(model, point, eye, Vec3(view.ambient), view.lights);
       out.coverage[i] = Coverage::surface;
-      out.approximate[i] = model.approximate;
+      const Shape shape = hit_object->shape.shape;
+      const bool curved = shape == Shape::sphere || shape == Shape::torus ||
+                          (shape == Shape::mesh && hit_object->shape.mesh.has_normals());
+      out.approximate[i] = model.approximate || (model.flat_normals && curved);
     }
   }
   return out;
