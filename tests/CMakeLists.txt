@@ -124,3 +124,12 @@ add_executable(reference_check reference_check.cpp)
 target_link_libraries(reference_check PRIVATE shadelab_reference CLI11::CLI11 shadelab_warnings)
 set_target_properties(reference_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 include(${CMAKE_CURRENT_SOURCE_DIR}/reference_bounds.cmake)
+
+# Numerical stress cases through the chapters against the reference (label stress).
+add_executable(reference_stress reference_stress.cpp)
+target_link_libraries(reference_stress PRIVATE doctest_main shadelab_reference shadelab_warnings)
+target_compile_definitions(reference_stress PRIVATE
+  SHADELAB_CH06="$<TARGET_FILE:06_phong>" SHADELAB_CH07="$<TARGET_FILE:07_attenuation>"
+  SHADELAB_CH08="$<TARGET_FILE:08_point_and_spot_lights>"
+  SHADELAB_STRESS_OUT="${TEST_OUTPUT}/stress")
+doctest_discover_tests(reference_stress ADD_LABELS 1 PROPERTIES LABELS "stress;reference")

@@ -1,0 +1,145 @@
+// Numerical stress cases for the chapters' shaders: generated views (seeded, so a failure
+// repeats) rendered through the chapter executables to a float target, checked for NaN and Inf
+// and against the double-precision reference. The worst error per case is printed; the table in
+// tests/README.md records it.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include "common/error.hpp"
+#include "common/reference/chapter_render.hpp"
+#include "common/reference/error_metrics.hpp"
+
+namespace fs = std::filesystem;
+using namespace shadelab;
+
+namespace {
+
+struct Case {
+  const char* name;
+  const char* exe;       // a chapter executable (SHADELAB_CH06/07/08)
+  std::string view;      // JSON
+  double max_8bit;       // bound on the largest 8-bit difference over the compared pixels
+};
+
+reference::ErrorMetrics run_case(const Case& c) {
+  const fs::path dir = fs::path(SHADELAB_STRESS_OUT);
+  fs::create_directories(dir);
+  const fs::path view = dir / (std::string(c.name) + ".json");
+  std::ofstream(view) << c.view;
+  const int size = 64;
+  const Image render =
+      reference::render_with_chapter(c.exe, view, size, size, dir / (std::string(c.name) + ".pfm"));
+  const std::string chapter = reference::chapter_of(c.exe);
+  const View parsed = reference::load_reference_view(view, chapter);
+  const auto ref = reference::render_reference(parsed, chapter, size, size);
+  auto metrics = reference::compare_to_reference(render, ref);
+  std::printf("stress %-28s %s\n", c.name, metrics.summary().c_str());
+  return metrics;
+}
+
+void check(const Case& c) {
+  const reference::ErrorMetrics m = run_case(c);
+  CHECK_MESSAGE(m.non_finite == 0, c.name);
+  CHECK_MESSAGE(m.max_8bit <= c.max_8bit, c.name);
+}
+
+std::string num(double x) {
+  char t[64];
+  std::snprintf(t, sizeof t, "%.17g", x);
+  return t;
+}
+
+// A sphere and a plane under one light of each type, everything scaled by `s` about `centre`.
+std::string scene(double s, double cx, const std::string& object_scale, const std::string& extra,
+                  double shininess = 32, double falloff = 8) {
+  auto v = [&](double x, double y, double z) {
+    char t[128];
+    std::snprintf(t, sizeof t, "[%.17g, %.17g, %.17g]", cx + x * s, y * s, z * s);
+    return std::string(t);
+  };
+  return "{\"camera\": {\"position\": " + v(0, 1.5, 4) + ", \"target\": " + v(0, 0, 0) +
+         ", \"near\": " + num(std::max(1e-6, 0.1 * s)) + ", \"far\": " + num(100 * s) +
+         "}, \"ambient\": [0.05, 0.05, 0.05], \"objects\": [{\"mesh\": \"sphere\", \"position\": " +
+         v(0, 0, 0) + ", \"scale\": " + object_scale + ", \"shininess\": " +
+         std::to_string(shininess) + "}, {\"mesh\": \"plane\", \"position\": " + v(0, -1, 0) +
+         ", \"scale\": " + num(2 * s) + "}], \"lights\": [" +
+         "{\"type\": \"directional\", \"direction\": [0.3, -1, -0.4], \"intensity\": 0.5}, " +
+         "{\"type\": \"point\", \"position\": " + v(1, 1.5, 1) + ", \"range\": " +
+         num(6 * s) + "}, {\"type\": \"spot\", \"position\": " + v(-1, 2, 1) +
+         ", \"direction\": [0.3, -1, -0.3], \"spot_falloff\": " + std::to_string(falloff) +
+         ", \"quadratic\": " + num(std::min(1e6, 0.2 / (s * s))) + "}" + extra + "]}";
+}
+
+}  // namespace
+
+TEST_SUITE("stress") {
+  TEST_CASE("scales from 1e-6 to 1e6 (seeded random scale per decade)") {
+    std::mt19937 random(20261212);
+    for (int e = -6; e <= 6; e += 3) {
+      const double s = std::min(2e6, std::pow(10.0, e) * std::uniform_real_distribution<double>(1, 3)(random));
+      const std::string name = "scale_1e" + std::to_string(e);
+      check({name.c_str(), SHADELAB_CH08, scene(s, 0, num(s), ""), 8});
+    }
+  }
+  TEST_CASE("non-uniform scale up to 1e6:1") {
+    check({"nonuniform_1e6", SHADELAB_CH08, scene(1, 0, "[1, 1e-6, 1]", ""), 255});
+    check({"nonuniform_1e3", SHADELAB_CH08, scene(1, 0, "[1, 0.001, 1]", ""), 255});
+  }
+  TEST_CASE("singular and nearly singular model matrices") {
+    check({"singular", SHADELAB_CH08, scene(1, 0, "[1, 0, 1]", ""), 8});
+    check({"nearly_singular", SHADELAB_CH08, scene(1, 0, "[1, 1e-7, 0.5]", ""), 255});
+  }
+  TEST_CASE("far from the origin (1e5)") {
+    check({"far_1e5", SHADELAB_CH08, scene(1, 1e5, "1", ""), 255});
+  }
+  TEST_CASE("light exactly on a surface, range 0, huge range") {
+    const std::string on = ", {\"type\": \"point\", \"position\": [0, -1, 0], \"range\": 1.5}";
+    check({"light_on_surface", SHADELAB_CH08, scene(1, 0, "1", on), 8});
+    const std::string zero = ", {\"type\": \"point\", \"position\": [0, 2, 0], \"range\": 0}";
+    check({"range_0", SHADELAB_CH08, scene(1, 0, "1", zero), 8});
+    const std::string huge = ", {\"type\": \"point\", \"position\": [0, 2, 0], \"range\": 1e7}";
+    check({"range_1e7", SHADELAB_CH08, scene(1, 0, "1", huge), 8});
+  }
+  TEST_CASE("shininess 0 and 1e4; spot falloff 0 and 1e4") {
+    check({"shininess_0", SHADELAB_CH08, scene(1, 0, "1", "", 0), 8});
+    check({"shininess_1e4", SHADELAB_CH08, scene(1, 0, "1", "", 1e4), 255});
+    check({"falloff_0", SHADELAB_CH08, scene(1, 0, "1", "", 32, 0), 8});
+    check({"falloff_1e4", SHADELAB_CH08, scene(1, 0, "1", "", 32, 1e4), 8});
+  }
+  TEST_CASE("L = -V, zero intensities and colours") {
+    const std::string behind =
+        ", {\"type\": \"directional\", \"direction\": [0, 0.35, 0.94], \"intensity\": 1}";
+    check({"l_minus_v_phong", SHADELAB_CH06, scene(1, 0, "1", behind), 8});
+    const std::string dark = ", {\"type\": \"spot\", \"position\": [0, 2, 0], \"intensity\": 0, "
+                             "\"color\": [0, 0, 0]}";
+    check({"zero_light", SHADELAB_CH08, scene(1, 0, "1", dark), 8});
+  }
+  TEST_CASE("non-finite and out-of-range input is refused with the key named") {
+    const OptionSet options = reference::chapter_options("08_point_and_spot_lights");
+    const auto refused = [&](const std::string& json, const std::string& key) {
+      try {
+        (void)parse_view(json, "stress.json", options);
+      } catch (const Error& error) {
+        const std::string what = error.what();
+        INFO(what);
+        CHECK(what.find(key) != std::string::npos);
+        return;
+      }
+      FAIL("accepted: " << json);
+    };
+    refused(R"({"camera": {"fov_y": 1e999}})", "stress.json");
+    refused(R"({"objects": [{"scale": 1e999}]})", "stress.json");
+    refused(R"({"objects": [{"shininess": -1}]})", "shininess");
+    refused(R"({"objects": [{"position": [0, 1e8, 0]}]})", "position");
+    refused(R"({"lights": [{"type": "point", "range": -1}]})", "range");
+    refused(R"({"lights": [{"type": "spot", "spot_falloff": 1e6}]})", "spot_falloff");
+    refused(R"({"lights": [{"type": "point", "intensity": 1e999}]})", "stress.json");
+  }
+}
