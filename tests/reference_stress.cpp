@@ -65,14 +65,14 @@ std::string scene(double s, double cx, const std::string& object_scale, const st
     return std::string(t);
   };
   return "{\"camera\": {\"position\": " + v(0, 1.5, 4) + ", \"target\": " + v(0, 0, 0) +
-         ", \"near\": " + num(std::max(1e-6, 0.1 * s)) + ", \"far\": " + num(100 * s) +
+         ", \"near\": " + num(std::max(1e-6, 0.1 * s)) + ", \"far\": " + num(std::min(1e7, 100 * s)) +
          "}, \"ambient\": [0.05, 0.05, 0.05], \"objects\": [{\"mesh\": \"sphere\", \"position\": " +
          v(0, 0, 0) + ", \"scale\": " + object_scale + ", \"shininess\": " +
          std::to_string(shininess) + "}, {\"mesh\": \"plane\", \"position\": " + v(0, -1, 0) +
          ", \"scale\": " + num(2 * s) + "}], \"lights\": [" +
          "{\"type\": \"directional\", \"direction\": [0.3, -1, -0.4], \"intensity\": 0.5}, " +
          "{\"type\": \"point\", \"position\": " + v(1, 1.5, 1) + ", \"range\": " +
-         num(6 * s) + "}, {\"type\": \"spot\", \"position\": " + v(-1, 2, 1) +
+         num(std::min(1e7, 6 * s)) + "}, {\"type\": \"spot\", \"position\": " + v(-1, 2, 1) +
          ", \"direction\": [0.3, -1, -0.3], \"spot_falloff\": " + std::to_string(falloff) +
          ", \"quadratic\": " + num(std::min(1e6, 0.2 / (s * s))) + "}" + extra + "]}";
 }
