@@ -4,7 +4,7 @@
 
 # 01: the normal flipped, as when a face's corners are taken clockwise.
 shadelab_expect_mismatch(flipped_normal 01_flat_normals default flat.frag
-  "o_color = shade(v_normal);" "o_color = shade(-v_normal);")
+  "o_color = shade(normalize(v_normal));" "o_color = shade(-normalize(v_normal));")
 # 02: the interpolated normal not re-normalised.
 shadelab_expect_mismatch(not_renormalized 02_smooth_normals default smooth.frag
   "vec3 normal = normalize(v_normal);" "vec3 normal = v_normal;")
