@@ -28,8 +28,9 @@ int main(int argc, char** argv) {
   app.add_option("--size", size, "WxH");
   app.add_option("--render", render_out, "where the chapter's float render goes (.pfm)");
   app.add_option("--reference", reference_out, "write the reference image (.pfm or .png)");
-  app.add_option("--error", error_out, "write the error image (.png): |difference| x 16, "
-                                       "magenta where not compared");
+  app.add_option("--error", error_out,
+                 "write the error image (.png): |difference| x 16, "
+                 "magenta where not compared");
   app.add_option("--max-8bit", max_8bit, "fail when the largest 8-bit difference exceeds this");
   app.add_option("--p99-8bit", p99_8bit, "fail when the 99th percentile exceeds this");
   app.add_flag("--include-approximate", approximate,

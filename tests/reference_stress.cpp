@@ -23,9 +23,9 @@ namespace {
 
 struct Case {
   const char* name;
-  const char* exe;       // a chapter executable (SHADELAB_CH06/07/08)
-  std::string view;      // JSON
-  double max_8bit;       // bound on the largest 8-bit difference over the compared pixels
+  const char* exe;   // a chapter executable (SHADELAB_CH06/07/08)
+  std::string view;  // JSON
+  double max_8bit;   // bound on the largest 8-bit difference over the compared pixels
 };
 
 reference::ErrorMetrics run_case(const Case& c) {
@@ -65,14 +65,17 @@ std::string scene(double s, double cx, const std::string& object_scale, const st
     return std::string(t);
   };
   return "{\"camera\": {\"position\": " + v(0, 1.5, 4) + ", \"target\": " + v(0, 0, 0) +
-         ", \"near\": " + num(std::max(1e-6, 0.1 * s)) + ", \"far\": " + num(std::min(1e7, 100 * s)) +
+         ", \"near\": " + num(std::max(1e-6, 0.1 * s)) +
+         ", \"far\": " + num(std::min(1e7, 100 * s)) +
          "}, \"ambient\": [0.05, 0.05, 0.05], \"objects\": [{\"mesh\": \"sphere\", \"position\": " +
-         v(0, 0, 0) + ", \"scale\": " + object_scale + ", \"shininess\": " +
-         std::to_string(shininess) + "}, {\"mesh\": \"plane\", \"position\": " + v(0, -1, 0) +
-         ", \"scale\": " + num(2 * s) + "}], \"lights\": [" +
+         v(0, 0, 0) + ", \"scale\": " + object_scale +
+         ", \"shininess\": " + std::to_string(shininess) +
+         "}, {\"mesh\": \"plane\", \"position\": " + v(0, -1, 0) + ", \"scale\": " + num(2 * s) +
+         "}], \"lights\": [" +
          "{\"type\": \"directional\", \"direction\": [0.3, -1, -0.4], \"intensity\": 0.5}, " +
-         "{\"type\": \"point\", \"position\": " + v(1, 1.5, 1) + ", \"range\": " +
-         num(std::min(1e7, 6 * s)) + "}, {\"type\": \"spot\", \"position\": " + v(-1, 2, 1) +
+         "{\"type\": \"point\", \"position\": " + v(1, 1.5, 1) +
+         ", \"range\": " + num(std::min(1e7, 6 * s)) +
+         "}, {\"type\": \"spot\", \"position\": " + v(-1, 2, 1) +
          ", \"direction\": [0.3, -1, -0.3], \"spot_falloff\": " + std::to_string(falloff) +
          ", \"quadratic\": " + num(std::min(1e6, 0.2 / (s * s))) + "}" + extra + "]}";
 }
@@ -83,7 +86,8 @@ TEST_SUITE("stress") {
   TEST_CASE("scales from 1e-6 to 1e6 (seeded random scale per decade)") {
     std::mt19937 random(20261212);
     for (int e = -6; e <= 6; e += 3) {
-      const double s = std::min(2e6, std::pow(10.0, e) * std::uniform_real_distribution<double>(1, 3)(random));
+      const double s =
+          std::min(2e6, std::pow(10.0, e) * std::uniform_real_distribution<double>(1, 3)(random));
       const std::string name = "scale_1e" + std::to_string(e);
       check({name.c_str(), SHADELAB_CH08, scene(s, 0, num(s), ""), 8});
     }
@@ -117,8 +121,9 @@ TEST_SUITE("stress") {
     const std::string behind =
         ", {\"type\": \"directional\", \"direction\": [0, 0.35, 0.94], \"intensity\": 1}";
     check({"l_minus_v_phong", SHADELAB_CH06, scene(1, 0, "1", behind), 8});
-    const std::string dark = ", {\"type\": \"spot\", \"position\": [0, 2, 0], \"intensity\": 0, "
-                             "\"color\": [0, 0, 0]}";
+    const std::string dark =
+        ", {\"type\": \"spot\", \"position\": [0, 2, 0], \"intensity\": 0, "
+        "\"color\": [0, 0, 0]}";
     check({"zero_light", SHADELAB_CH08, scene(1, 0, "1", dark), 8});
   }
   TEST_CASE("non-finite and out-of-range input is refused with the key named") {

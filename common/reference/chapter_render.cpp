@@ -20,6 +20,8 @@ Image render_with_chapter(const std::filesystem::path& exe, const std::filesyste
   return read_image(out);
 }
 
-std::string chapter_of(const std::filesystem::path& exe) { return exe.filename().string(); }
+std::string chapter_of(const std::filesystem::path& exe) {
+  return exe.filename().string();
+}
 
 }  // namespace shadelab::reference

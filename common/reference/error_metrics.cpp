@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <cstdio>
+#include <limits>
 #include <vector>
 
 namespace shadelab::reference {
@@ -73,7 +73,8 @@ ErrorMetrics compare_to_reference(const Image& render, const ReferenceImage& ref
       for (int c = 0; c < 3; ++c) {
         const auto g = static_cast<double>(got[c]);
         // A NaN counts as the largest possible error, never as none.
-        const double d = std::isfinite(g) ? std::abs(g - want[c]) : std::numeric_limits<double>::infinity();
+        const double d =
+            std::isfinite(g) ? std::abs(g - want[c]) : std::numeric_limits<double>::infinity();
         const double b = std::abs(byte_of(std::isfinite(g) ? g : -1.0) - byte_of(want[c]));
         worst = std::max(worst, d);
         worst_byte = std::max(worst_byte, b);

@@ -18,7 +18,9 @@ int chapter_number(const std::string& chapter) {
   return std::stoi(chapter.substr(0, 2));
 }
 
-double saturate(double x) { return std::clamp(x, 0.0, 1.0); }
+double saturate(double x) {
+  return std::clamp(x, 0.0, 1.0);
+}
 
 // A unit vector along v, or zero where v has no direction (a light on the surface point, L = -V
 // for the half vector). The limit definition the chapters document: no light from a direction
@@ -33,7 +35,9 @@ double power(double x, double exponent) {
   return exponent > 0.0 ? std::pow(saturate(x), exponent) : 1.0;
 }
 
-Vec3 to_double(const glm::vec3& v) { return Vec3(v); }
+Vec3 to_double(const glm::vec3& v) {
+  return Vec3(v);
+}
 
 }  // namespace
 
@@ -60,8 +64,12 @@ OptionSet chapter_options(const std::string& chapter) {
       if (number == 3) set.add_choice("normal_matrix", {"inverse_transpose", "model"}, "");
       set.add_choice("output", {"shaded", "normals"}, shaded);
       break;
-    case Equations::ambient: set.add_choice("term", {"total", "ambient", "light"}, ""); break;
-    case Equations::lambert: set.add_choice("lighting", {"per_pixel", "per_vertex"}, ""); break;
+    case Equations::ambient:
+      set.add_choice("term", {"total", "ambient", "light"}, "");
+      break;
+    case Equations::lambert:
+      set.add_choice("lighting", {"per_pixel", "per_vertex"}, "");
+      break;
     case Equations::phong:
       set.add_choice("specular", {"phong", "blinn_phong"}, "");
       set.add_choice("blinn_exponent", {"matched", "same"}, "");
@@ -80,7 +88,8 @@ LightingModel lighting_model(const std::string& chapter, const Options& options)
   model.equations = chapter_equations(chapter);
   const auto has = [&](const char* name) { return options.values().count(name) > 0; };
   if (has("output")) model.show_normals = options.is("output", "normals");
-  if (has("term")) model.ambient_term = options.is("term", "ambient") ? 1 : (options.is("term", "light") ? 2 : 0);
+  if (has("term"))
+    model.ambient_term = options.is("term", "ambient") ? 1 : (options.is("term", "light") ? 2 : 0);
   if (has("specular")) model.blinn_phong = options.is("specular", "blinn_phong");
   if (has("blinn_exponent") && options.is("blinn_exponent", "same")) model.blinn_scale = 1.0;
   if (has("attenuation")) model.classic_only = options.is("attenuation", "classic");
@@ -112,8 +121,8 @@ Vec3 shade(const LightingModel& model, const SurfacePoint& point, const Vec3& ca
     if (model.ambient_term == 1) return ambient_part;
     return model.ambient_term == 2 ? light * c : ambient_part + light * c;
   }
-  const bool positioned_lights = model.equations == Equations::attenuation ||
-                                 model.equations == Equations::spot;
+  const bool positioned_lights =
+      model.equations == Equations::attenuation || model.equations == Equations::spot;
   const Vec3 to_camera = direction_of(camera - point.position);
   Vec3 total = ambient_part;
   for (const LightSpec& l : lights) {

@@ -27,11 +27,11 @@ enum class Equations {
 
 struct LightingModel {
   Equations equations = Equations::spot;
-  bool show_normals = false;    // 01-03 output=normals: the normal as a colour
-  int ambient_term = 0;         // 04: 0 total, 1 ambient only, 2 light only
-  bool blinn_phong = false;     // 06+: Blinn-Phong instead of Phong
-  double blinn_scale = 4.0;     // 06: the matched exponent (4x), or 1 for "same"
-  bool classic_only = false;    // 07+: attenuation=classic for every light
+  bool show_normals = false;  // 01-03 output=normals: the normal as a colour
+  int ambient_term = 0;       // 04: 0 total, 1 ambient only, 2 light only
+  bool blinn_phong = false;   // 06+: Blinn-Phong instead of Phong
+  double blinn_scale = 4.0;   // 06: the matched exponent (4x), or 1 for "same"
+  bool classic_only = false;  // 07+: attenuation=classic for every light
   // An option value that shows an approximation the reference does not reproduce (flat normals,
   // mat3(model), per-vertex lighting): the reference computes the exact answer instead, and the
   // accuracy tests do not hold such pixels to the bound.

@@ -83,7 +83,8 @@ double torus_distance(const Vec3& p) {
 std::optional<Hit> torus(const Ray& ray, double t_min, double t_max) {
   const double length = glm::length(ray.direction);
   // Start where the ray enters the bounding sphere (radius 1).
-  std::optional<Hit> bound = sphere(ray, -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
+  std::optional<Hit> bound = sphere(ray, -std::numeric_limits<double>::infinity(),
+                                    std::numeric_limits<double>::infinity());
   if (!bound) return std::nullopt;
   double t = std::max(t_min, bound->t);
   for (int step = 0; step < 400 && t <= t_max; ++step) {
@@ -164,11 +165,16 @@ Mat3 rotation(double degrees, int axis) {
 
 std::optional<Hit> intersect(const ShapeSpec& shape, const Ray& ray, double t_min, double t_max) {
   switch (shape.shape) {
-    case Shape::sphere: return sphere(ray, t_min, t_max);
-    case Shape::cube: return cube(ray, t_min, t_max);
-    case Shape::plane: return plane(ray, t_min, t_max);
-    case Shape::torus: return torus(ray, t_min, t_max);
-    case Shape::mesh: return mesh(shape.mesh, ray, t_min, t_max);
+    case Shape::sphere:
+      return sphere(ray, t_min, t_max);
+    case Shape::cube:
+      return cube(ray, t_min, t_max);
+    case Shape::plane:
+      return plane(ray, t_min, t_max);
+    case Shape::torus:
+      return torus(ray, t_min, t_max);
+    case Shape::mesh:
+      return mesh(shape.mesh, ray, t_min, t_max);
   }
   return std::nullopt;
 }
@@ -177,8 +183,7 @@ ModelMatrix model_matrix(const Transform& transform) {
   const Vec3 r(transform.rotation_degrees);
   const Mat3 scale(Vec3(transform.scale.x, 0, 0), Vec3(0, transform.scale.y, 0),
                    Vec3(0, 0, transform.scale.z));
-  return {rotation(r.z, 2) * rotation(r.y, 1) * rotation(r.x, 0) * scale,
-          Vec3(transform.position)};
+  return {rotation(r.z, 2) * rotation(r.y, 1) * rotation(r.x, 0) * scale, Vec3(transform.position)};
 }
 
 }  // namespace shadelab::reference

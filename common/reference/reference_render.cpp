@@ -60,7 +60,8 @@ Object make_object(const ObjectSpec& spec) {
 // first value (x < width / 2, as the chapters' scissor does) and the right half with its second.
 Options options_at(const View& view, int x, int width) {
   Options options = view.options;
-  if (view.split) options[view.split->option] = x < width / 2 ? view.split->left : view.split->right;
+  if (view.split)
+    options[view.split->option] = x < width / 2 ? view.split->left : view.split->right;
   return options;
 }
 

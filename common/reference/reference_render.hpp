@@ -22,10 +22,10 @@ enum class Coverage : unsigned char {
 struct ReferenceImage {
   int width = 0;
   int height = 0;
-  std::vector<Vec3> color;          // linear RGB, rows top to bottom
-  std::vector<Coverage> coverage;   // per pixel
-  std::vector<int> part;            // object * 64 + smooth piece, -1 without a surface
-  std::vector<bool> approximate;    // rendered with an option the reference does not reproduce
+  std::vector<Vec3> color;         // linear RGB, rows top to bottom
+  std::vector<Coverage> coverage;  // per pixel
+  std::vector<int> part;           // object * 64 + smooth piece, -1 without a surface
+  std::vector<bool> approximate;   // rendered with an option the reference does not reproduce
   [[nodiscard]] std::size_t index(int x, int y) const {
     return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
            static_cast<std::size_t>(x);
