@@ -139,3 +139,20 @@ add_test(NAME book/chromium
                  --site ${BOOK_OUT})
 set_tests_properties(book/chromium PROPERTIES LABELS "book" FIXTURES_REQUIRED book_site
                      SKIP_RETURN_CODE 77)
+
+# --- accuracy against the double-precision CPU reference (common/reference/) -------------------
+# Every golden view, rendered by its chapter and by the reference; the bounds per chapter are
+# measured and justified in tests/README.md ("Accuracy against the reference").
+add_executable(reference_check reference_check.cpp)
+target_link_libraries(reference_check PRIVATE shadelab_reference CLI11::CLI11 shadelab_warnings)
+set_target_properties(reference_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+include(${CMAKE_CURRENT_SOURCE_DIR}/reference_bounds.cmake)
+
+# Numerical stress cases through the chapters against the reference (label stress).
+add_executable(reference_stress reference_stress.cpp)
+target_link_libraries(reference_stress PRIVATE doctest_main shadelab_reference shadelab_warnings)
+target_compile_definitions(reference_stress PRIVATE
+  SHADELAB_CH06="$<TARGET_FILE:06_phong>" SHADELAB_CH07="$<TARGET_FILE:07_attenuation>"
+  SHADELAB_CH08="$<TARGET_FILE:08_point_and_spot_lights>"
+  SHADELAB_STRESS_OUT="${TEST_OUTPUT}/stress")
+doctest_discover_tests(reference_stress ADD_LABELS 1 PROPERTIES LABELS "stress;reference")
