@@ -3,6 +3,8 @@
 #include <GLFW/glfw3.h>
 
 #include <chrono>
+#include <fstream>
+#include <imgui.h>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -16,6 +18,7 @@
 #include "common/gl.hpp"
 #include "common/lesson.hpp"
 #include "common/render_target.hpp"
+#include "common/solution_compare.hpp"
 #include "common/window.hpp"
 
 namespace shadelab {
@@ -82,10 +85,17 @@ void run_window(Lesson& lesson, const ChapterInfo& chapter, const OptionSet& dec
                 ShaderLibrary& shaders, const Settings& settings) {
   Window window(settings.width, settings.height, std::string("shadelab: ") + chapter.name);
   lesson.setup(shaders, scene);
+  // An exercise can be compared with the solution: the chapter's own executable, next to this one.
+  std::unique_ptr<SolutionCompare> compare;
+  if (settings.exercise) {
+    compare = std::make_unique<SolutionCompare>(
+        fs::canonical("/proc/self/exe").parent_path() / chapter.name);
+  }
   std::unique_ptr<RenderTarget> target;
   Camera camera = scene.view.camera;
   const std::string backend = gl_description("window");
   int screenshots = 0;
+  int views = 0;
   auto save = [&](const Image& image, const fs::path& path) {
     write_png(image, path);
     std::cout << "saved " << fs::absolute(path).string() << "\n";
@@ -106,6 +116,7 @@ void run_window(Lesson& lesson, const ChapterInfo& chapter, const OptionSet& dec
     if (const float wheel = window.wheel(); wheel != 0.0F) zoom(camera, wheel > 0 ? 0.9F : 1.1F);
 
     render(lesson, scene, camera, *target);
+    if (compare) compare->apply(scene, camera, *target, drag == glm::vec2(0.0F));
     // Show the float image in the window; the blit clamps to the window's 8-bit buffer.
     glBindFramebuffer(GL_READ_FRAMEBUFFER, target->framebuffer());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
@@ -115,7 +126,21 @@ void run_window(Lesson& lesson, const ChapterInfo& chapter, const OptionSet& dec
 
     const PanelRequests requests =
         draw_control_panel(lesson, declared, scene, shaders.error(), backend);
+    if (compare) {
+      ImGui::Begin("shadelab");  // appends to the panel
+      compare->panel();
+      ImGui::End();
+    }
     if (requests.reset_camera) camera = scene.view.camera;
+    if (requests.save_view) {
+      View shown = scene.view;
+      shown.camera = camera;
+      for (std::size_t i = 0; i < shown.objects.size(); ++i) shown.objects[i] = scene.objects[i].spec;
+      const std::string path = std::string(chapter.name) + "-view-" + std::to_string(++views) +
+                               ".json";
+      std::ofstream(path) << view_to_json(shown);
+      std::cout << "saved " << fs::absolute(path).string() << "\n";
+    }
     if (requests.screenshot || window.key_pressed(GLFW_KEY_S)) {
       save(target->read(),
            std::string(chapter.name) + "-" + std::to_string(++screenshots) + ".png");

@@ -132,6 +132,8 @@ PanelRequests draw_control_panel(Lesson& lesson, const OptionSet& declared, Scen
   requests.reset_camera = ImGui::Button("Reset camera");
   ImGui::SameLine();
   requests.screenshot = ImGui::Button("Screenshot (S)");
+  ImGui::SameLine();
+  requests.save_view = ImGui::Button("Save view");
   ImGui::End();
   return requests;
 }

@@ -12,6 +12,7 @@ namespace shadelab {
 struct PanelRequests {
   bool reset_camera = false;
   bool screenshot = false;
+  bool save_view = false;  // what is on screen, as a view file (for new test cases)
 };
 
 PanelRequests draw_control_panel(Lesson& lesson, const OptionSet& declared, Scene& scene,

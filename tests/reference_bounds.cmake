@@ -9,7 +9,8 @@ set(reference_bounds_04 2 1)   # measured 0 0: no normals involved, float vs dou
 set(reference_bounds_05 6 3)   # measured 3 2
 set(reference_bounds_06 12 7)  # measured 8 5: highlights of exponent 128 magnify normal error
 set(reference_bounds_07 12 3)  # measured 8 1
-set(reference_bounds_08 6 2)   # measured 3 1; chapter 09 (same equations) gets these too
+set(reference_bounds_08 6 2)   # measured 3 1
+set(reference_bounds_09 12 3)  # measured 9 1: 20 lights add up more float rounding on highlights
 # Views on deliberately coarse spheres measure tessellation, not lighting: near the rim the
 # polygon lies several pixels inside the true silhouette, beyond the 3x3 guard.
 set(reference_bounds_02_smooth_normals_default 255 14)               # 16 segments: 183 9

@@ -132,3 +132,26 @@ TEST_SUITE("framework") {
     CHECK(error.find("1e400") != std::string::npos);
   }
 }
+
+TEST_SUITE("framework") {
+  TEST_CASE("view_to_json writes what parse_view reads back") {
+    const std::string text = R"({
+      "camera": {"position": [1, 2, 3], "target": [0, 1, 0], "fov_y": 60},
+      "background": [0.1, 0.2, 0.3], "ambient": [0.05, 0.05, 0.05],
+      "objects": [{"mesh": "sphere", "segments": 12, "scale": [1, 2, 3], "color": [1, 0, 0]},
+                  {"mesh": "cube", "rotation": [0, 90, 0], "shininess": 64}],
+      "lights": [{"type": "spot", "direction": [0, 0, -1], "position": [0, 3, 0], "range": 10},
+                 {"type": "point", "linear": 0.5}, {"type": "directional", "intensity": 2}],
+      "options": {"normals": ["flat", "smooth"], "exponent": 8}
+    })";
+    const shadelab::View first = parse_view(text, "a.json", chapter_options());
+    const shadelab::View second = parse_view(shadelab::view_to_json(first), "b.json",
+                                             chapter_options());
+    CHECK(shadelab::view_to_json(second) == shadelab::view_to_json(first));
+    CHECK(second.objects.at(0).segments == 12);
+    CHECK(second.lights.at(0).range == 10.0F);
+    CHECK_FALSE(second.lights.at(1).range.has_value());
+    REQUIRE(second.split.has_value());
+    CHECK(std::get<std::string>(second.split->left) == "flat");
+  }
+}
