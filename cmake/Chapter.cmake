@@ -29,15 +29,8 @@ function(shadelab_add_chapter)
     set(uses lesson_${name})
   endif()
 
-  add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE shadelab_common ${uses} shadelab_warnings)
-  target_include_directories(${name} PRIVATE ${SHADELAB_CHAPTERS_DIR})
-  target_compile_definitions(${name} PRIVATE
-    SHADELAB_CHAPTER_NAME="${name}"
-    SHADELAB_CHAPTER_DESCRIPTION="${ARG_DESCRIPTION}"
-    SHADELAB_CHAPTER_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-    SHADELAB_CHAPTERS_DIR="${SHADELAB_CHAPTERS_DIR}")
-  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+  shadelab_chapter_executable(${name} ${name} "${ARG_DESCRIPTION}" ${CMAKE_CURRENT_SOURCE_DIR}
+                              SOURCES ${ARG_SOURCES} LIBRARIES ${uses})
 
   set_property(GLOBAL APPEND PROPERTY SHADELAB_CHAPTERS ${name})
 

@@ -11,6 +11,22 @@
 # The grader compiles submissions in its own build directory (tests/grader/exercise_build), which
 # imports the main build's libraries (shadelab-targets.cmake) and replays the same calls from
 # shadelab-exercises.cmake with SHADELAB_EXERCISE_ROOT pointing at a copy of the submission.
+# shadelab_chapter_executable(TARGET NAME DESCRIPTION CHAPTER_DIR SOURCES... LIBRARIES ...):
+# one chapter program, the solution's or an exercise's: what main.cpp is told about its chapter.
+function(shadelab_chapter_executable target name description chapter_dir)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
+  get_filename_component(chapters_dir ${chapter_dir} DIRECTORY)
+  add_executable(${target} ${ARG_SOURCES})
+  target_link_libraries(${target} PRIVATE shadelab_common ${ARG_LIBRARIES} shadelab_warnings)
+  target_include_directories(${target} PRIVATE ${chapters_dir})
+  target_compile_definitions(${target} PRIVATE
+    SHADELAB_CHAPTER_NAME="${name}"
+    SHADELAB_CHAPTER_DESCRIPTION="${description}"
+    SHADELAB_CHAPTER_DIR="${chapter_dir}"
+    SHADELAB_CHAPTERS_DIR="${chapters_dir}")
+  set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endfunction()
+
 function(shadelab_add_exercise)
   cmake_parse_arguments(ARG "" "NAME;DESCRIPTION;CHAPTER_DIR" "SOURCES;LESSON;EXERCISE;USES"
                         ${ARGN})
@@ -38,15 +54,6 @@ function(shadelab_add_exercise)
   foreach(dep IN LISTS ARG_USES)
     list(APPEND uses lesson_${dep})
   endforeach()
-  get_filename_component(chapters_dir ${ARG_CHAPTER_DIR} DIRECTORY)
-  set(target ${ARG_NAME}_exercise)
-  add_executable(${target} ${sources})
-  target_link_libraries(${target} PRIVATE shadelab_common ${uses} shadelab_warnings)
-  target_include_directories(${target} PRIVATE ${chapters_dir})
-  target_compile_definitions(${target} PRIVATE
-    SHADELAB_CHAPTER_NAME="${ARG_NAME}"
-    SHADELAB_CHAPTER_DESCRIPTION="${ARG_DESCRIPTION}"
-    SHADELAB_CHAPTER_DIR="${ARG_CHAPTER_DIR}"
-    SHADELAB_CHAPTERS_DIR="${chapters_dir}")
-  set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+  shadelab_chapter_executable(${ARG_NAME}_exercise ${ARG_NAME} "${ARG_DESCRIPTION}"
+                              ${ARG_CHAPTER_DIR} SOURCES ${sources} LIBRARIES ${uses})
 endfunction()
