@@ -34,9 +34,15 @@ ProcessResult run_process(const std::vector<std::string>& argv, const ProcessLim
     const rlimit memory{static_cast<rlim_t>(limits.memory_bytes),
                         static_cast<rlim_t>(limits.memory_bytes)};
     setrlimit(RLIMIT_AS, &memory);
+    const rlimit file_size{static_cast<rlim_t>(limits.file_bytes),
+                           static_cast<rlim_t>(limits.file_bytes)};
+    setrlimit(RLIMIT_FSIZE, &file_size);
     const rlimit no_core{0, 0};
     setrlimit(RLIMIT_CORE, &no_core);
     for (const std::string& entry : limits.environment) putenv(const_cast<char*>(entry.c_str()));
+    if (!limits.working_directory.empty() && chdir(limits.working_directory.c_str()) != 0) {
+      _exit(126);
+    }
     std::vector<char*> args;
     for (const std::string& arg : argv) args.push_back(const_cast<char*>(arg.c_str()));
     args.push_back(nullptr);

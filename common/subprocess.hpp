@@ -11,7 +11,9 @@ namespace shadelab {
 struct ProcessLimits {
   double seconds = 60.0;                 // wall-clock; the child is killed (SIGKILL) past it
   long long memory_bytes = 4LL << 30;    // address space (RLIMIT_AS)
+  long long file_bytes = 1LL << 30;      // largest file it may write (RLIMIT_FSIZE): no full disk
   std::vector<std::string> environment;  // extra NAME=value entries
+  std::string working_directory;         // where it runs; empty: where the caller is
 };
 
 struct ProcessResult {

@@ -71,12 +71,23 @@ class Checks:
 
 
 def test_solutions(grader, work):
+    # An instructor's hidden view for chapter 06, graded like the rest but reported by name.
+    hidden = work / "hidden/06_phong"
+    hidden.mkdir(parents=True)
+    shutil.copy(CHAPTERS / "06_phong/views/default.json", hidden / "secret_highlight.json")
     code, report, output = grade(grader, "--submission", solution_submission(work / "sub"),
-                                 out=work / "out")
+                                 "--views", work / "hidden", out=work / "out")
     checks = Checks()
     checks.expect(code == 0, f"the solutions exit 0 (got {code})")
     for c in report["chapters"]:
         checks.expect(c["score"] == 1.0, f"{c['chapter']} scores 100% ({c['passed']}/{c['cases']})")
+    secret = [r for r in chapter(report, "06_phong")["results"] if r["view"] == "secret_highlight"]
+    checks.expect(len(secret) == 1 and secret[0]["hidden"] and secret[0]["passed"],
+                  "the hidden view is graded")
+    checks.expect(secret and "images" not in secret[0] and secret[0]["message"] == "passed",
+                  "the hidden view is reported by name only")
+    checks.expect(not (work / "out/06_phong/secret_highlight.actual.png").exists(),
+                  "no image of the hidden view is written")
     return checks.done(output)
 
 
@@ -112,6 +123,12 @@ def test_failures(grader, work):
     edit(sub / "04_ambient/ambient.glsl", "return ambient_color * surface_color;",
          "float zero = surface_color.r - surface_color.r;\n  return vec3(zero / zero);")
     (sub / "06_phong/specular.glsl").unlink()
+    # A C++ exercise that tries to fill the disk: the file size limit stops it.
+    edit(sub / "09_light_structs/light_buffer.cpp", "Light pack_light(const shadelab::LightSpec& spec) {",
+         "Light pack_light(const shadelab::LightSpec& spec) {\n  if (FILE* f = std::fopen(\"big\", \"wb\")) {\n"
+         "    static char block[1 << 20];\n    for (int i = 0; i < 4096; ++i) std::fwrite(block, 1, sizeof block, f);\n"
+         "    std::fclose(f);\n  }")
+    edit(sub / "09_light_structs/light_buffer.cpp", "#include <cstring>", "#include <cstdio>\n#include <cstring>")
     code, report, output = grade(grader, "--submission", sub, "--timeout", "4", out=work / "out")
     checks = Checks()
     checks.expect(code == 1, f"exit 1 when something fails (got {code})")
@@ -130,6 +147,8 @@ def test_failures(grader, work):
     checks.expect("NaN or Inf" in messages["04_ambient"], "NaN is caught on the float target")
     checks.expect("missing" in messages["06_phong"] and "specular.glsl" in messages["06_phong"],
                   "a missing file is named")
+    checks.expect("signal" in messages["09_light_structs"] and "File size" in messages["09_light_structs"],
+                  "writing a huge file is stopped by the file size limit")
     for name in ("07_attenuation", "08_point_and_spot_lights"):
         checks.expect(chapter(report, name)["score"] == 1.0, f"{name} is still graded and passes")
     return checks.done(output)

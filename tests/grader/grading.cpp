@@ -50,13 +50,18 @@ struct Case {
 
 // Renders `view` with `exe` into `output` (a PFM, so NaN and Inf survive) in a child process.
 ProcessResult render(const fs::path& exe, const fs::path& view, const fs::path& output,
-                     const fs::path& shaders, double seconds) {
+                     const fs::path& shaders, double seconds, const fs::path& scratch) {
   std::vector<std::string> argv = {exe.string(),    "--view", view.string(), "--render",
                                    output.string(), "--size", kSize};
   if (!shaders.empty()) argv.insert(argv.end(), {"--shaders", shaders.string()});
   ProcessLimits limits;
   limits.seconds = seconds;
   limits.memory_bytes = 3LL << 30;
+  // The largest honest output is a float image: 256 x 256 x 12 bytes, under a megabyte.
+  limits.file_bytes = 64LL << 20;
+  // A scratch folder of its own, so whatever the program writes lands nowhere that matters.
+  fs::create_directories(scratch);
+  limits.working_directory = scratch.string();
   return shadelab::run_process(argv, limits);
 }
 
@@ -157,8 +162,8 @@ class Grader {
     for (const auto& [view, is_hidden] : views) {
       const fs::path output = work_ / "reference" / chapter / (view.stem().string() + ".pfm");
       fs::create_directories(output.parent_path());
-      const ProcessResult run =
-          render(solution(chapter), view, output, {}, request_.seconds_per_render);
+      const ProcessResult run = render(solution(chapter), view, output, {},
+                                       request_.seconds_per_render, work_ / "scratch");
       if (!run.succeeded()) {
         throw shadelab::Error("the solution of " + chapter + " cannot render " + view.string() +
                               " (" + run.describe(request_.seconds_per_render) + "):\n" +
@@ -256,12 +261,12 @@ class Grader {
     fs::create_directories(output.parent_path());
     fs::remove(output);
     const ProcessResult run = render(executables_[c.chapter], c.view, output, shaders_[c.chapter],
-                                     request_.seconds_per_render);
+                                     request_.seconds_per_render, work_ / "scratch");
     CaseResult result = new_case(c);
     if (!run.succeeded()) {
       // The chapter's own one-line error (a shader's file:line, say) names the student's file.
-      result.details = compiler_messages(run.output, shaders_[c.chapter],
-                                         submitted_from(c.chapter));
+      result.details =
+          compiler_messages(run.output, shaders_[c.chapter], submitted_from(c.chapter));
       result.message = "the render " + run.describe(request_.seconds_per_render);
       if (const std::string first = result.details.substr(0, result.details.find('\n'));
           !first.empty()) {
