@@ -27,6 +27,7 @@ enable_testing()
 add_subdirectory(common)
 add_subdirectory(chapters)
 add_subdirectory(tests)
+add_subdirectory(bench)
 
 # What the grader's separate build of submitted C++ needs from this one: the compiled framework
 # and solution libraries, and the exercise definitions (see cmake/Exercise.cmake).

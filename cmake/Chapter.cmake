@@ -39,6 +39,18 @@ function(shadelab_add_chapter)
     SHADELAB_CHAPTERS_DIR="${SHADELAB_CHAPTERS_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+  # The same main.cpp with SHADELAB_LESSON registering the lesson instead of writing main():
+  # programs that drive chapters in-process (bench/, tests) link ${name}_lesson.
+  add_library(${name}_lesson OBJECT ${ARG_SOURCES})
+  target_link_libraries(${name}_lesson PUBLIC shadelab_common ${uses} PRIVATE shadelab_warnings)
+  target_include_directories(${name}_lesson PRIVATE ${SHADELAB_CHAPTERS_DIR})
+  target_compile_definitions(${name}_lesson PRIVATE
+    SHADELAB_LESSON_REGISTER
+    SHADELAB_CHAPTER_NAME="${name}"
+    SHADELAB_CHAPTER_DESCRIPTION="${ARG_DESCRIPTION}"
+    SHADELAB_CHAPTER_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    SHADELAB_CHAPTERS_DIR="${SHADELAB_CHAPTERS_DIR}")
+
   set_property(GLOBAL APPEND PROPERTY SHADELAB_CHAPTERS ${name})
 
   if(ARG_EXERCISE)

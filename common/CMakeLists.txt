@@ -12,7 +12,7 @@ add_library(shadelab_common STATIC
   options.cpp view.cpp scene.cpp
   draw_objects.cpp
   subprocess.cpp
-  command_line.cpp control_panel.cpp solution_compare.cpp app.cpp
+  command_line.cpp control_panel.cpp solution_compare.cpp app.cpp lesson_driver.cpp
   ${IMGUI_OPENGL3_BACKEND})
 target_include_directories(shadelab_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(shadelab_common SYSTEM PRIVATE ${IMGUI_INCLUDE_DIR}/backends)

@@ -17,16 +17,13 @@
 #include "common/error.hpp"
 #include "common/gl.hpp"
 #include "common/lesson.hpp"
+#include "common/lesson_driver.hpp"
 #include "common/render_target.hpp"
 #include "common/solution_compare.hpp"
 #include "common/window.hpp"
 
 namespace shadelab {
-namespace {
 
-namespace fs = std::filesystem;
-
-// Clears `target` and lets the lesson draw; for a side-by-side view, once per half.
 void render(Lesson& lesson, const Scene& scene, const Camera& camera, const RenderTarget& target) {
   const View& view = scene.view;
   target.bind();
@@ -57,6 +54,10 @@ void render(Lesson& lesson, const Scene& scene, const Camera& camera, const Rend
   draw(right);
   glDisable(GL_SCISSOR_TEST);
 }
+
+namespace {
+
+namespace fs = std::filesystem;
 
 fs::path shader_override(const Settings& settings, const ChapterInfo& chapter) {
   if (!settings.exercise) return settings.shaders;

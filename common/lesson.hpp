@@ -6,6 +6,8 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 
+#include <memory>
+
 #include "common/options.hpp"
 #include "common/scene.hpp"
 #include "common/shader_library.hpp"
@@ -54,6 +56,19 @@ int run_lesson(Lesson& lesson, const ChapterInfo& chapter, int argc, char** argv
 
 }  // namespace shadelab
 
+// Compiled with SHADELAB_LESSON_REGISTER (a chapter's NN_name_lesson object library), the macro
+// registers the lesson with common/lesson_driver.hpp instead, for programs that drive several
+// chapters in-process (the benchmark, tests).
+#ifdef SHADELAB_LESSON_REGISTER
+#include "common/lesson_driver.hpp"
+#define SHADELAB_LESSON(Type)                                                              \
+  namespace {                                                                              \
+  [[maybe_unused]] const bool kLessonRegistered = shadelab::register_lesson(               \
+      {SHADELAB_CHAPTER_NAME, SHADELAB_CHAPTER_DESCRIPTION, SHADELAB_CHAPTER_DIR,          \
+       SHADELAB_CHAPTERS_DIR},                                                             \
+      [] { return std::unique_ptr<shadelab::Lesson>(std::make_unique<Type>()); });         \
+  }
+#else
 #define SHADELAB_LESSON(Type)                                                                \
   int main(int argc, char** argv) {                                                          \
     Type lesson;                                                                             \
@@ -61,3 +76,4 @@ int run_lesson(Lesson& lesson, const ChapterInfo& chapter, int argc, char** argv
                                         SHADELAB_CHAPTER_DIR, SHADELAB_CHAPTERS_DIR};        \
     return shadelab::run_lesson(lesson, chapter, argc, argv);                                \
   }
+#endif

@@ -156,3 +156,11 @@ target_compile_definitions(reference_stress PRIVATE
   SHADELAB_CH08="$<TARGET_FILE:08_point_and_spot_lights>"
   SHADELAB_STRESS_OUT="${TEST_OUTPUT}/stress")
 doctest_discover_tests(reference_stress ADD_LABELS 1 PROPERTIES LABELS "stress;reference")
+
+# --- chapter 09's light culling changes no pixel: culled and unculled float renders bit-identical --
+add_executable(culling_check culling_check.cpp)
+target_link_libraries(culling_check PRIVATE 09_light_structs_lesson shadelab_warnings)
+file(GLOB culling_views CONFIGURE_DEPENDS ${SHADELAB_CHAPTERS_DIR}/09_light_structs/views/*.json)
+add_test(NAME culling/09_light_structs
+         COMMAND culling_check --out ${TEST_OUTPUT}/culling ${culling_views})
+set_tests_properties(culling/09_light_structs PROPERTIES LABELS "09_light_structs;culling")

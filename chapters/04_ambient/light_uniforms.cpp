@@ -51,12 +51,14 @@ void LitObjects::draw(const shadelab::ShaderProgram& program, const shadelab::Fr
   draw_without_lights(program, frame);
 }
 
-void LitObjects::draw_without_lights(const shadelab::ShaderProgram& program,
-                                     const shadelab::Frame& frame) const {
+void LitObjects::draw_without_lights(
+    const shadelab::ShaderProgram& program, const shadelab::Frame& frame,
+    const std::function<void(std::size_t object)>& per_object) const {
   program.use();
   program.set("u_ambient_color", frame.scene.view.ambient);
   shadelab::draw_objects(program, frame, meshes_, [&](std::size_t i) {
     program.set("u_normal_matrix", normal_matrices_[i]);
+    if (per_object) per_object(i);
   });
 }
 

@@ -4,6 +4,8 @@
 
 #include <glm/vec3.hpp>
 
+#include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "common/gpu_mesh.hpp"
@@ -32,9 +34,10 @@ class LitObjects {
   // Sets u_ambient_color, the lights and per object u_normal_matrix, then draws every object.
   void draw(const shadelab::ShaderProgram& program, const shadelab::Frame& frame) const;
   // The same without the light uniforms, for a chapter that sends its lights another way
-  // (chapter 09's uniform buffer).
-  void draw_without_lights(const shadelab::ShaderProgram& program,
-                           const shadelab::Frame& frame) const;
+  // (chapter 09's uniform buffer); `per_object` runs before each object's draw (chapter 09 binds
+  // that object's own light list there).
+  void draw_without_lights(const shadelab::ShaderProgram& program, const shadelab::Frame& frame,
+                           const std::function<void(std::size_t object)>& per_object = {}) const;
 
  private:
   std::vector<shadelab::GpuMesh> meshes_;

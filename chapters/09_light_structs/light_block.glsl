@@ -3,7 +3,11 @@
 // the driver for the offsets and compares them with the C++ offsetof values.
 #include "light_type.h"
 
+// A program specialised to a scene (light_culling.hpp) compiles with its own, smaller or larger,
+// MAX_LIGHTS; 64 is what lesson::LightBuffer sends.
+#ifndef MAX_LIGHTS
 #define MAX_LIGHTS 64
+#endif
 
 // [light-struct]
 // Lecture, "Use a common struct for all lights!": one struct holds what any type needs, and

@@ -3,11 +3,21 @@
 // buffer, sent with one upload instead of ten uniforms per light. See light_buffer.hpp for why
 // one uniform per field (dirLight1Color, dirLight1Intensity, ...) does not scale, and
 // light_block.glsl for the std140 layout.
+//
+// Option "culling" (on by default): each object gets its own block with only the lights that
+// reach it (light_culling.hpp), and a program compiled for at most that many lights. The image is
+// the same to the bit; "off" is the plain lesson above, every light for every pixel.
+#include <algorithm>
+#include <cstdint>
+#include <map>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "04_ambient/light_uniforms.hpp"
 #include "07_attenuation/attenuation.hpp"
 #include "09_light_structs/light_buffer.hpp"
+#include "09_light_structs/light_culling.hpp"
 #include "common/lesson.hpp"
 
 namespace {
@@ -16,6 +26,9 @@ class LightStructs final : public shadelab::Lesson {
  public:
   void declare(shadelab::OptionSet& options) override {
     lesson::declare_attenuation_options(options);  // chapter 07's, unchanged
+    options.add_choice("culling", {"on", "off"},
+                       "on: each object is drawn with only the lights that reach it (the same "
+                       "image, faster); off: every light for every pixel");
   }
 
   void setup(shadelab::ShaderLibrary& shaders, const shadelab::Scene& scene) override {
@@ -23,9 +36,18 @@ class LightStructs final : public shadelab::Lesson {
         &shaders.program({"03_inverse_transpose/world_normals.vert", "light_structs.frag", {}});
     objects_.load(scene);
     lights_ = std::make_unique<lesson::LightBuffer>();  // needs the GL context setup() brings
+    shaders_ = &shaders;
+    object_lights_ = std::make_unique<lesson::ObjectLightBuffer>();
+    for (const shadelab::SceneObject& object : scene.objects) {
+      bounds_.push_back(lesson::world_bounds(object));
+    }
   }
 
   void draw(const shadelab::Frame& frame) override {
+    if (frame.options.is("culling", "on")) {
+      draw_culled(frame);
+      return;
+    }
     // [bind-block]
     // Re-sent only when the lights changed; bound to the block's binding point every draw, since
     // a reloaded program starts again with its block unbound.
@@ -38,9 +60,44 @@ class LightStructs final : public shadelab::Lesson {
   }
 
  private:
+  // [draw-culled]
+  void draw_culled(const shadelab::Frame& frame) {
+    const std::vector<shadelab::LightSpec>& lights = frame.scene.view.lights;
+    const lesson::CullRule rule{!frame.options.is("attenuation", "classic")};
+    std::vector<std::vector<std::uint32_t>> lists;
+    std::size_t longest = 0;
+    for (const shadelab::BoundingSphere& bounds : bounds_) {
+      lists.push_back(lesson::lights_reaching(lights, bounds, rule));
+      longest = std::max(longest, lists.back().size());
+    }
+    const int max_lights = lesson::specialised_max_lights(longest);
+    const shadelab::ShaderProgram& program = specialised(max_lights);
+    object_lights_->upload(lights, lists, max_lights);  // re-sent only when the lights change
+    program.bind_uniform_block("LightBlock", lesson::kLightBlockBinding);
+    program.use();
+    lesson::set_attenuation_options(program, frame.options);
+    objects_.draw_without_lights(program, frame,
+                                 [&](std::size_t object) { object_lights_->bind(object); });
+  }
+  // [draw-culled]
+
+  // The program for at most `max_lights` lights per object, compiled on first use.
+  const shadelab::ShaderProgram& specialised(int max_lights) {
+    const shadelab::ShaderProgram*& program = specialised_[max_lights];
+    if (program == nullptr) {
+      program = &shaders_->program({"03_inverse_transpose/world_normals.vert", "light_structs.frag",
+                                    {"MAX_LIGHTS " + std::to_string(max_lights)}});
+    }
+    return *program;
+  }
+
   const shadelab::ShaderProgram* program_ = nullptr;
   lesson::LitObjects objects_;
   std::unique_ptr<lesson::LightBuffer> lights_;
+  shadelab::ShaderLibrary* shaders_ = nullptr;
+  std::unique_ptr<lesson::ObjectLightBuffer> object_lights_;
+  std::vector<shadelab::BoundingSphere> bounds_;
+  std::map<int, const shadelab::ShaderProgram*> specialised_;
 };
 
 }  // namespace

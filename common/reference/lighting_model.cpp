@@ -78,6 +78,8 @@ OptionSet chapter_options(const std::string& chapter) {
     case Equations::spot:
       set.add_choice("attenuation", {"range", "classic"}, "");
       set.add_choice("specular", {"phong", "blinn_phong"}, "");
+      // Chapter 09's light culling changes no pixel (tests/culling_check.cpp): nothing to mirror.
+      if (number == 9) set.add_choice("culling", {"on", "off"}, "");
       break;
   }
   return set;

@@ -4,7 +4,9 @@
 // the driver for the offsets and compares them with the C++ offsetof values.
 #include "light_type.h"
 
+#ifndef MAX_LIGHTS  // the culled draw compiles its own (light_culling.hpp)
 #define MAX_LIGHTS 64
+#endif
 
 // TODO(exercise 09): this struct is in the lecture's HLSL order, and std140 does not pack it
 // the way HLSL's cbuffer rules do. Reorder it (and pad it) so that every field sits at the
