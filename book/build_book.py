@@ -9,7 +9,8 @@ Directives (each alone on its line in a page under book/):
                                   folder, or to the source root when it starts with `book/`)
 
 Pages: book/index.md, then book/NN_name.md for every chapter folder chapters/NN_name/ that has
-one (so chapters written elsewhere drop in by adding their page), then the appendix. Every
+one (so chapters written elsewhere drop in by adding their page), then the appendix, then any
+other book/*.md page (grading.md, ...) in alphabetical order. Every
 directive is checked before anything is rendered, and every error names `file:line`.
 
 Usage: build_book.py [--source-root DIR] [--bin DIR] [--out DIR] [--size WxH] [--jobs N]
@@ -59,6 +60,9 @@ def page_list(root):
             raise BookError(f"{md.relative_to(root)}:1: no chapter folder chapters/{md.stem}/ "
                             "for this page; rename the page or add the chapter")
     pages.append((book / "appendix_hlsl_glsl.md", "appendix_hlsl_glsl.html"))
+    # Pages that are not chapters (for instructors, say) follow the appendix, by name.
+    pages += [(md, f"{md.stem}.html") for md in sorted(book.glob("[a-z]*.md"))
+              if md.name not in ("index.md", "appendix_hlsl_glsl.md")]
     for md, _ in pages:
         if not md.exists():
             raise BookError(f"{md.relative_to(root)}: missing page")

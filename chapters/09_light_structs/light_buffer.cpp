@@ -7,6 +7,7 @@
 
 namespace lesson {
 
+// [pack-light]
 Light pack_light(const shadelab::LightSpec& spec) {
   Light light{};
   light.direction = spec.direction;
@@ -22,6 +23,7 @@ Light pack_light(const shadelab::LightSpec& spec) {
   light.padding = 0.0F;
   return light;
 }
+// [pack-light]
 
 LightBlock pack_lights(const std::vector<shadelab::LightSpec>& lights) {
   if (lights.size() > static_cast<std::size_t>(kMaxBufferLights)) {
