@@ -7,6 +7,8 @@ Directives (each alone on its line in a page under book/):
                                   in PATH (relative to the source root), as a code block
     !figure CHAPTER VIEW "CAPTION"  CHAPTER's executable renders VIEW (relative to the chapter's
                                   folder, or to the source root when it starts with `book/`)
+    !mutations PATH               the grader's mutation suite (tests/grader/mutations.json) as a
+                                  table: chapter, mistake or rewrite, file, what
 
 Pages: book/index.md, then book/NN_name.md for every chapter folder chapters/NN_name/ that has
 one (so chapters written elsewhere drop in by adding their page), then the appendix, then any
@@ -20,6 +22,7 @@ Exit status: 0 success, 1 a check failed, 2 a usage error.
 import argparse
 import concurrent.futures
 import html.parser
+import json
 import os
 import re
 import shlex
@@ -133,6 +136,26 @@ def resolve_figure(root, chapter, view, where):
     return Figure(chapter, path, f"{chapter}__{stem}.png", where)
 
 
+# --- the mutation table ----------------------------------------------------------------------
+
+
+def mutation_table(root, rel_path, where):
+    """tests/grader/mutations.json as a Markdown table: chapter, mistake or rewrite, file, what."""
+    path = root / rel_path
+    try:
+        cases = json.loads(path.read_text(encoding="utf-8"))["cases"]
+        rows = [(c["chapter"], c["kind"], c["file"], c["what"]) for c in cases]
+    except (OSError, ValueError, KeyError, TypeError) as error:
+        raise BookError(f"{where}: cannot read the mutation suite {rel_path}: {error}") from None
+    count = {kind: sum(1 for r in rows if r[1] == kind) for kind in ("mistake", "rewrite")}
+    lines = [f"{count['mistake']} mistakes and {count['rewrite']} rewrites in `{rel_path}`:", "",
+             "| chapter | kind | file | what |", "|---|---|---|---|"]
+    for chapter, kind, file, what in rows:
+        cell = what.replace("|", "\\|")
+        lines.append(f"| {chapter} | {kind} | `{file}` | {cell} |")
+    return lines
+
+
 # --- expansion -------------------------------------------------------------------------------
 
 
@@ -161,9 +184,12 @@ def expand(root, md, figures):
                 figure = resolve_figure(root, words[1], words[2], where)
                 figures.setdefault(figure.name, figure)
                 out.append(f"![{words[3]}](figures/{figure.name})")
+            elif words[0] == "!mutations" and len(words) == 2:
+                out += mutation_table(root, words[1], where)
             else:
                 raise BookError(f"{where}: unknown or malformed directive (expected "
-                                '`!listing PATH REGION` or `!figure CHAPTER VIEW "CAPTION"`)')
+                                '`!listing PATH REGION`, `!figure CHAPTER VIEW "CAPTION"` or '
+                                "`!mutations PATH`)")
         except BookError as error:
             errors.append(str(error))
     if in_fence:
