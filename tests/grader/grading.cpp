@@ -103,6 +103,8 @@ class Grader {
     // 1. References first, before any student code has run, kept in this process's memory.
     std::vector<Case> cases;
     for (const std::string& chapter : chapters) add_cases(chapter, cases);
+    // Nothing of the references stays on disk for a submission's program to read or replace.
+    fs::remove_all(work_ / "reference");
     // 2. A private copy of the submission (the student's folder is never built or written in),
     //    then its C++ compiled, chapter by chapter, so one compile error costs one chapter.
     std::map<std::string, std::string> problems;
