@@ -41,7 +41,12 @@ glm::vec3 ambient_term(const glm::vec3& ambient_color, const glm::vec3& surface_
 void LitObjects::load(const shadelab::Scene& scene) {
   for (const shadelab::SceneObject& object : scene.objects) {
     meshes_.emplace_back(with_normals(object.geometry));
-    normal_matrices_.push_back(normal_matrix(object.model));
+    // Under a uniform scale the inverse-transpose points every normal the same way as
+    // mat3(model) does (it is mat3(model) / s^2), and the fragment shader re-normalises anyway:
+    // the inverse is only worth computing when the scale is non-uniform (chapter 03).
+    normal_matrices_.push_back(object.spec.transform.has_uniform_scale()
+                                   ? glm::mat3(object.model)
+                                   : normal_matrix(object.model));
   }
 }
 
