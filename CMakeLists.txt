@@ -32,7 +32,7 @@ add_subdirectory(bench)
 # What the grader's separate build of submitted C++ needs from this one: the compiled framework
 # and solution libraries, and the exercise definitions (see cmake/Exercise.cmake).
 get_property(chapters GLOBAL PROPERTY SHADELAB_CHAPTERS)
-set(exported glad shadelab_common shadelab_warnings)
+set(exported glad shadelab_common shadelab_lesson_main shadelab_warnings)
 foreach(chapter IN LISTS chapters)
   if(TARGET lesson_${chapter})
     list(APPEND exported lesson_${chapter})

@@ -32,18 +32,6 @@ function(shadelab_add_chapter)
   shadelab_chapter_executable(${name} ${name} "${ARG_DESCRIPTION}" ${CMAKE_CURRENT_SOURCE_DIR}
                               SOURCES ${ARG_SOURCES} LIBRARIES ${uses})
 
-  # The same main.cpp with SHADELAB_LESSON registering the lesson instead of writing main():
-  # programs that drive chapters in-process (bench/, tests) link ${name}_lesson.
-  add_library(${name}_lesson OBJECT ${ARG_SOURCES})
-  target_link_libraries(${name}_lesson PUBLIC shadelab_common ${uses} PRIVATE shadelab_warnings)
-  target_include_directories(${name}_lesson PRIVATE ${SHADELAB_CHAPTERS_DIR})
-  target_compile_definitions(${name}_lesson PRIVATE
-    SHADELAB_LESSON_REGISTER
-    SHADELAB_CHAPTER_NAME="${name}"
-    SHADELAB_CHAPTER_DESCRIPTION="${ARG_DESCRIPTION}"
-    SHADELAB_CHAPTER_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-    SHADELAB_CHAPTERS_DIR="${SHADELAB_CHAPTERS_DIR}")
-
   set_property(GLOBAL APPEND PROPERTY SHADELAB_CHAPTERS ${name})
 
   if(ARG_EXERCISE)

@@ -16,14 +16,18 @@
 function(shadelab_chapter_executable target name description chapter_dir)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
   get_filename_component(chapters_dir ${chapter_dir} DIRECTORY)
-  add_executable(${target} ${ARG_SOURCES})
-  target_link_libraries(${target} PRIVATE shadelab_common ${ARG_LIBRARIES} shadelab_warnings)
-  target_include_directories(${target} PRIVATE ${chapters_dir})
-  target_compile_definitions(${target} PRIVATE
+  # main.cpp is compiled once, into ${target}_lesson; the executable adds common's main().
+  add_library(${target}_lesson OBJECT ${ARG_SOURCES})
+  target_link_libraries(${target}_lesson PUBLIC shadelab_common ${ARG_LIBRARIES}
+                                         PRIVATE shadelab_warnings)
+  target_include_directories(${target}_lesson PRIVATE ${chapters_dir})
+  target_compile_definitions(${target}_lesson PRIVATE
     SHADELAB_CHAPTER_NAME="${name}"
     SHADELAB_CHAPTER_DESCRIPTION="${description}"
     SHADELAB_CHAPTER_DIR="${chapter_dir}"
     SHADELAB_CHAPTERS_DIR="${chapters_dir}")
+  add_executable(${target} $<TARGET_OBJECTS:${target}_lesson>)
+  target_link_libraries(${target} PRIVATE shadelab_lesson_main shadelab_common ${ARG_LIBRARIES})
   set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endfunction()
 

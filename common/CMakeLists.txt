@@ -27,3 +27,7 @@ set_source_files_properties(${IMGUI_OPENGL3_BACKEND} PROPERTIES
   COMPILE_DEFINITIONS IMGUI_IMPL_OPENGL_LOADER_CUSTOM
   COMPILE_OPTIONS "-include;glad/gl.h;-w")
 add_subdirectory(reference)
+
+# The main() that chapter executables link (cmake/Exercise.cmake).
+add_library(shadelab_lesson_main STATIC lesson_main.cpp)
+target_link_libraries(shadelab_lesson_main PRIVATE shadelab_common shadelab_warnings)

@@ -1,6 +1,6 @@
 // What a chapter provides: its options, its GPU setup and its draw call. Everything else (command
 // line, context, view file, render loop, window, controls, image output) is the framework's, so a
-// chapter's main.cpp holds only its lesson. SHADELAB_LESSON(Type) writes the main() function.
+// chapter's main.cpp holds only its lesson. SHADELAB_LESSON(Type) registers it (see the end).
 #pragma once
 
 #include <glm/mat4x4.hpp>
@@ -56,24 +56,14 @@ int run_lesson(Lesson& lesson, const ChapterInfo& chapter, int argc, char** argv
 
 }  // namespace shadelab
 
-// Compiled with SHADELAB_LESSON_REGISTER (a chapter's NN_name_lesson object library), the macro
-// registers the lesson with common/lesson_driver.hpp instead, for programs that drive several
-// chapters in-process (the benchmark, tests).
-#ifdef SHADELAB_LESSON_REGISTER
+// SHADELAB_LESSON(Type) registers the chapter's lesson (common/lesson_driver.hpp). A chapter
+// executable's main() (common/lesson_main.cpp) runs the one lesson linked into it; programs that
+// drive several chapters in-process (the benchmark, tests) link their NN_name_lesson objects.
 #include "common/lesson_driver.hpp"
-#define SHADELAB_LESSON(Type)                                                              \
-  namespace {                                                                              \
-  [[maybe_unused]] const bool kLessonRegistered = shadelab::register_lesson(               \
-      {SHADELAB_CHAPTER_NAME, SHADELAB_CHAPTER_DESCRIPTION, SHADELAB_CHAPTER_DIR,          \
-       SHADELAB_CHAPTERS_DIR},                                                             \
-      [] { return std::unique_ptr<shadelab::Lesson>(std::make_unique<Type>()); });         \
+#define SHADELAB_LESSON(Type)                                                      \
+  namespace {                                                                      \
+  [[maybe_unused]] const bool kLessonRegistered = shadelab::register_lesson(       \
+      {SHADELAB_CHAPTER_NAME, SHADELAB_CHAPTER_DESCRIPTION, SHADELAB_CHAPTER_DIR,  \
+       SHADELAB_CHAPTERS_DIR},                                                     \
+      [] { return std::unique_ptr<shadelab::Lesson>(std::make_unique<Type>()); }); \
   }
-#else
-#define SHADELAB_LESSON(Type)                                                                \
-  int main(int argc, char** argv) {                                                          \
-    Type lesson;                                                                             \
-    const shadelab::ChapterInfo chapter{SHADELAB_CHAPTER_NAME, SHADELAB_CHAPTER_DESCRIPTION, \
-                                        SHADELAB_CHAPTER_DIR, SHADELAB_CHAPTERS_DIR};        \
-    return shadelab::run_lesson(lesson, chapter, argc, argv);                                \
-  }
-#endif

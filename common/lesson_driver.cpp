@@ -1,5 +1,6 @@
 #include "common/lesson_driver.hpp"
 
+#include <cstdio>
 #include <map>
 
 #include "common/error.hpp"
@@ -34,6 +35,17 @@ const Registered& find_registered(const std::string& name) {
 bool register_lesson(const ChapterInfo& chapter, LessonFactory make) {
   registry()[chapter.name] = Registered{chapter, std::move(make)};
   return true;
+}
+
+int run_only_registered_lesson(int argc, char** argv) {
+  if (registry().size() != 1) {
+    std::fprintf(stderr, "internal error: %zu lessons linked into one chapter program\n",
+                 registry().size());
+    return kExitFailure;
+  }
+  const Registered& only = registry().begin()->second;
+  const std::unique_ptr<Lesson> lesson = only.make();
+  return run_lesson(*lesson, only.chapter, argc, argv);
 }
 
 const ChapterInfo& registered_chapter(const std::string& name) {

@@ -17,10 +17,12 @@ namespace shadelab {
 // per half. This is what every chapter executable does for each frame, offscreen or in a window.
 void render(Lesson& lesson, const Scene& scene, const Camera& camera, const RenderTarget& target);
 
-// Chapters register themselves when their main.cpp is compiled with SHADELAB_LESSON_REGISTER
-// (the NN_name_lesson object libraries, see cmake/Chapter.cmake); lesson.hpp's macro does it.
+// Chapters register themselves through lesson.hpp's SHADELAB_LESSON macro in their main.cpp
+// (compiled once, into the NN_name_lesson object library: see cmake/Exercise.cmake).
 using LessonFactory = std::function<std::unique_ptr<Lesson>()>;
 bool register_lesson(const ChapterInfo& chapter, LessonFactory make);
+// A chapter executable's main(): runs the one lesson linked in with run_lesson().
+int run_only_registered_lesson(int argc, char** argv);
 // The registered chapter's folders; throws Error when it was not linked in.
 const ChapterInfo& registered_chapter(const std::string& name);
 
