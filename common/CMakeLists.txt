@@ -31,3 +31,7 @@ add_subdirectory(reference)
 # The main() that chapter executables link (cmake/Exercise.cmake).
 add_library(shadelab_lesson_main STATIC lesson_main.cpp)
 target_link_libraries(shadelab_lesson_main PRIVATE shadelab_common shadelab_warnings)
+
+# Command-line parsing is CLI11, header-only and slow to optimise: compiled without optimisation
+# it builds several times faster, and parsing a command line takes microseconds either way.
+set_source_files_properties(command_line.cpp PROPERTIES COMPILE_OPTIONS -O0)
