@@ -275,6 +275,12 @@ class Links(html.parser.HTMLParser):
             self.math += 1
 
 
+def is_image(path):
+    head = path.read_bytes()[:512]
+    # The figures are PNGs; the benchmark plot is an SVG the bench writes (book/benchmarks/).
+    return head[:8] == b"\x89PNG\r\n\x1a\n" or (path.suffix == ".svg" and b"<svg" in head)
+
+
 def check_site(out_dir, pages, figures):
     errors, parsed = [], {}
     for _, name in pages:
@@ -287,8 +293,8 @@ def check_site(out_dir, pages, figures):
             target = out_dir / src
             if not target.is_file() or target.stat().st_size == 0:
                 errors.append(f"{name}: <img src=\"{src}\"> does not exist")
-            elif target.read_bytes()[:8] != b"\x89PNG\r\n\x1a\n":
-                errors.append(f"{name}: {src} is not a PNG")
+            elif not is_image(target):
+                errors.append(f"{name}: {src} is neither a PNG nor an SVG")
             referenced.add(src)
         for href in parser.targets:
             if re.match(r"^[a-z]+:", href):
@@ -351,6 +357,9 @@ def main():
         shutil.rmtree(out_dir)
     out_dir.mkdir(parents=True)
     shutil.copy(HERE / "book.css", out_dir / "book.css")
+    # Measured results committed with the book (the benchmark's CSV and plot) go along as files.
+    if (HERE / "benchmarks").is_dir():
+        shutil.copytree(HERE / "benchmarks", out_dir / "benchmarks")
     errors = render_figures(figures, bin_dir, out_dir, args.size, args.jobs)
     if errors:
         fail("rendering figures failed:\n  " + "\n  ".join(errors))
