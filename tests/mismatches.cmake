@@ -52,7 +52,7 @@ shadelab_expect_mismatch(classic_quadratic_linear 07_attenuation range_vs_classi
   "quadratic * d * d" "quadratic * d")
 # 07: a directional light handled like a positioned one (it has no position: here the origin).
 shadelab_expect_mismatch(directional_as_point 07_attenuation default attenuation.glsl
-  "if (light.type == LIGHT_TYPE_DIRECTIONAL) {" "if (light.type == -1) {")
+  "light.type == LIGHT_TYPE_DIRECTIONAL) {" "light.type == -1) {")
 # 08: the spot's axis compared with L instead of -L (the cone points back at the light).
 shadelab_expect_mismatch(spot_axis_reversed 08_point_and_spot_lights spot_cone_edge spot.glsl
   "saturate(dot(-to_light, spot_direction))" "saturate(dot(to_light, spot_direction))")

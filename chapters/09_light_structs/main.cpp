@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <map>
+#include <utility>
 #include <memory>
 #include <string>
 #include <vector>
@@ -71,7 +72,7 @@ class LightStructs final : public shadelab::Lesson {
       longest = std::max(longest, lists.back().size());
     }
     const int max_lights = lesson::specialised_max_lights(longest);
-    const shadelab::ShaderProgram& program = specialised(max_lights);
+    const shadelab::ShaderProgram& program = specialised(max_lights, types_present(lights));
     object_lights_->upload(lights, lists, max_lights);  // re-sent only when the lights change
     program.bind_uniform_block("LightBlock", lesson::kLightBlockBinding);
     program.use();
@@ -81,12 +82,22 @@ class LightStructs final : public shadelab::Lesson {
   }
   // [draw-culled]
 
-  // The program for at most `max_lights` lights per object, compiled on first use.
-  const shadelab::ShaderProgram& specialised(int max_lights) {
-    const shadelab::ShaderProgram*& program = specialised_[max_lights];
+  // One bit per light type the scene has (LIGHT_TYPES_PRESENT in common/shaders/light_type.h).
+  static int types_present(const std::vector<shadelab::LightSpec>& lights) {
+    int mask = 0;
+    for (const shadelab::LightSpec& light : lights) mask |= 1 << static_cast<int>(light.type);
+    return mask;
+  }
+
+  // The program for at most `max_lights` lights per object and only the light types present,
+  // compiled on first use and cached: a branch for an absent type folds away at compile time.
+  const shadelab::ShaderProgram& specialised(int max_lights, int types) {
+    const shadelab::ShaderProgram*& program = specialised_[{max_lights, types}];
     if (program == nullptr) {
-      program = &shaders_->program({"03_inverse_transpose/world_normals.vert", "light_structs.frag",
-                                    {"MAX_LIGHTS " + std::to_string(max_lights)}});
+      program = &shaders_->program({"03_inverse_transpose/world_normals.vert",
+                                    "light_structs.frag",
+                                    {"MAX_LIGHTS " + std::to_string(max_lights),
+                                     "LIGHT_TYPES_PRESENT " + std::to_string(types)}});
     }
     return *program;
   }
@@ -97,7 +108,7 @@ class LightStructs final : public shadelab::Lesson {
   shadelab::ShaderLibrary* shaders_ = nullptr;
   std::unique_ptr<lesson::ObjectLightBuffer> object_lights_;
   std::vector<shadelab::BoundingSphere> bounds_;
-  std::map<int, const shadelab::ShaderProgram*> specialised_;
+  std::map<std::pair<int, int>, const shadelab::ShaderProgram*> specialised_;
 };
 
 }  // namespace
