@@ -44,6 +44,8 @@ struct LightSpec {
   float linear = 0.0F;         // classic attenuation 1 / (1 + linear d + quadratic d^2)
   float quadratic = 0.0F;
   float spot_falloff = 8.0F;  // spot: exponent on the cosine to the spot's axis
+
+  bool operator==(const LightSpec&) const = default;  // to tell when the window changed a light
 };
 
 struct View {

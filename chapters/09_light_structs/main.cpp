@@ -10,9 +10,9 @@
 #include <algorithm>
 #include <cstdint>
 #include <map>
-#include <utility>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "04_ambient/light_uniforms.hpp"
@@ -65,12 +65,18 @@ class LightStructs final : public shadelab::Lesson {
   void draw_culled(const shadelab::Frame& frame) {
     const std::vector<shadelab::LightSpec>& lights = frame.scene.view.lights;
     const lesson::CullRule rule{!frame.options.is("attenuation", "classic")};
-    std::vector<std::vector<std::uint32_t>> lists;
-    std::size_t longest = 0;
-    for (const shadelab::BoundingSphere& bounds : bounds_) {
-      lists.push_back(lesson::lights_reaching(lights, bounds, rule));
-      longest = std::max(longest, lists.back().size());
+    // The lists change only when a light (moved in the window) or the curve does: not per frame.
+    if (lists_.empty() || lights != listed_lights_ || rule.range_attenuation != listed_range_) {
+      lists_.clear();
+      for (const shadelab::BoundingSphere& bounds : bounds_) {
+        lists_.push_back(lesson::lights_reaching(lights, bounds, rule));
+      }
+      listed_lights_ = lights;
+      listed_range_ = rule.range_attenuation;
     }
+    const std::vector<std::vector<std::uint32_t>>& lists = lists_;
+    std::size_t longest = 0;
+    for (const std::vector<std::uint32_t>& list : lists) longest = std::max(longest, list.size());
     const int max_lights = lesson::specialised_max_lights(longest);
     const shadelab::ShaderProgram& program = specialised(max_lights, types_present(lights));
     object_lights_->upload(lights, lists, max_lights);  // re-sent only when the lights change
@@ -108,6 +114,9 @@ class LightStructs final : public shadelab::Lesson {
   shadelab::ShaderLibrary* shaders_ = nullptr;
   std::unique_ptr<lesson::ObjectLightBuffer> object_lights_;
   std::vector<shadelab::BoundingSphere> bounds_;
+  std::vector<std::vector<std::uint32_t>> lists_;   // per object: the lights that reach it
+  std::vector<shadelab::LightSpec> listed_lights_;  // what lists_ was computed for
+  bool listed_range_ = true;
   std::map<std::pair<int, int>, const shadelab::ShaderProgram*> specialised_;
 };
 
