@@ -5,7 +5,7 @@ set(lessons)
 foreach(chapter IN LISTS chapters)
   list(APPEND lessons ${chapter}_lesson)
 endforeach()
-target_link_libraries(shadelab_bench PRIVATE ${lessons} lesson_09_light_structs shadelab_reference
+target_link_libraries(shadelab_bench PRIVATE ${lessons} lesson_10_light_culling shadelab_reference
                                              CLI11::CLI11 shadelab_warnings)
 set_target_properties(shadelab_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 

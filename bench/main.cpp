@@ -9,6 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstring>
+#include <optional>
+#include <sstream>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -18,6 +21,7 @@
 #include "03_inverse_transpose/normal_matrix.hpp"
 #include "bench/frame_timer.hpp"
 #include "bench/machine.hpp"
+#include "10_light_culling/light_lists.hpp"
 #include "bench/many_lights.hpp"
 #include "bench/report.hpp"
 #include "common/platform/context.hpp"
@@ -36,9 +40,10 @@ namespace {
 struct Config {
   std::vector<int> sizes;
   std::vector<int> segments;
-  int grid = 8;
-  int lights = 256;
+  std::vector<int> light_counts;
+  std::vector<Layout> layouts;
   int many_size = 256;
+  int reference_max_lights = 256;  // the reference shades every light: slow beyond this
   FrameBudget budget;
   fs::path out;
 };
@@ -46,7 +51,7 @@ struct Config {
 struct Task {
   std::string chapter;  // for the CHAPTER filter
   std::string label;
-  std::function<Result()> run;
+  std::function<std::vector<Result>()> run;
 };
 
 // Renders `view` with `driver` at w x h, times it, and compares the last frame with the
@@ -64,6 +69,7 @@ Result measure(shadelab::Pipeline& driver, const json& view, const std::string& 
   result.width = width;
   result.height = height;
   result.time = time_frames([&] { driver.render(target); }, config.budget);
+  result.load = load_average();
   const shadelab::Image image = target.read();
   const shadelab::ChapterInfo& chapter = shadelab::registered_chapter(reference_chapter);
   const auto model = shadelab::reference::chapter_model(reference_chapter, chapter.directory,
@@ -102,23 +108,142 @@ Task chapter_task(const std::string& suite, const std::string& chapter, const st
             r.suite = suite;
             r.variant = label;
             r.segments = segments;
-            return r;
+            return std::vector<Result>{r};
           }};
 }
 
-Task many_lights_task(const std::string& suite, const std::string& variant, LightPath path,
-                      const std::string& attenuation, float epsilon, const Config& config) {
-  return {"09_light_structs", suite + ": " + variant, [=, &config] {
-            const auto& chapter = shadelab::registered_chapter("09_light_structs");
-            shadelab::Pipeline driver(make_many_lights_lesson(path, {true, epsilon}), chapter);
-            const json view = many_lights_view(config.grid, config.lights, attenuation);
-            Result r = measure(driver, view, suite + "_" + variant, "09_light_structs",
-                               config.many_size, config.many_size, config);
-            r.suite = suite;
+// The chapter's view with one method, parsed as chapter 10 reads it.
+shadelab::View method_view(const json& view, const std::string& method, const fs::path& file,
+                           const shadelab::OptionSet& options) {
+  json copy = view;
+  if (!method.empty()) copy["options"]["method"] = method;
+  return shadelab::parse_view(copy.dump(), file, options);
+}
+
+void copy_metrics(Result& r, const shadelab::reference::ErrorMetrics& metrics) {
+  r.max_8bit = metrics.max_8bit;
+  r.p99_8bit = metrics.p99_8bit;
+  r.rmse_8bit = metrics.rmse_8bit;
+}
+
+// The mean length of the lists a method builds for this view (the lights a pixel evaluates;
+// per_object and naive: per object, which is per pixel too when one object fills the image).
+double mean_list_length(const shadelab::Scene& scene, const std::string& method, int size,
+                        int tile_size, int slices) {
+  const shadelab::Camera& camera = scene.view.camera;
+  const lesson::CullRule rule{!scene.view.options.is("attenuation", "classic")};
+  if (method == "naive") return static_cast<double>(scene.view.lights.size());
+  if (method == "per_object") {
+    std::vector<shadelab::BoundingSphere> bounds;
+    for (const shadelab::SceneObject& object : scene.objects) bounds.push_back(lesson::world_bounds(object));
+    return lesson::object_lists(scene.view.lights, bounds, rule).mean_length;
+  }
+  const lesson::TileGrid grid = lesson::make_tile_grid({size, size}, tile_size,
+                                                       camera.projection(1.0F), camera.near_plane);
+  const lesson::DepthSlices depth = lesson::make_depth_slices(
+      method == "clustered" ? slices : 1, camera.near_plane, camera.far_plane);
+  return lesson::grid_lists(scene.view.lights, camera.view(), grid, depth, rule).mean_length;
+}
+
+// One layout at one light count: chapter 10's four methods and the oracle, set up together and
+// timed interleaved (time_interleaved), then each last frame against the reference (up to
+// reference_max_lights; beyond, the reference's own cost, every light at every pixel in double,
+// is too high) and against naive's image, bit for bit.
+Task many_lights_task(Layout layout, int lights, const Config& config) {
+  const std::string name = std::string(layout_name(layout)) + "_" + std::to_string(lights);
+  return {"10_light_culling", "many_lights: " + name, [=, &config] {
+            const std::string chapter_name = "10_light_culling";
+            const shadelab::ChapterInfo& chapter = shadelab::registered_chapter(chapter_name);
+            const json view = many_lights_view(layout, lights, "range");
+            const fs::path file = config.out / "views" / ("many_lights_" + name + ".json");
+            fs::create_directories(file.parent_path());
+            std::ofstream(file) << view.dump(2);
+            const int size = config.many_size;
+            const auto model = shadelab::reference::chapter_model(chapter_name, chapter.directory,
+                                                                  shadelab::Pipeline(chapter_name).options());
+            // The oracle's hit points: the reference without lights (its shading is not needed).
+            shadelab::View unlit = shadelab::load_view(file, model.options);
+            unlit.lights.clear();
+            const auto hits = shadelab::reference::render_reference(unlit, model, size, size);
+
+            const std::vector<std::string> methods = {"naive", "per_object", "tiled", "clustered",
+                                                      "oracle"};
+            std::vector<std::unique_ptr<shadelab::Pipeline>> drivers;
+            for (const std::string& method : methods) {
+              drivers.push_back(method == "oracle"
+                                    ? std::make_unique<shadelab::Pipeline>(make_oracle_lesson(hits), chapter)
+                                    : std::make_unique<shadelab::Pipeline>(chapter_name));
+              drivers.back()->setup(method_view(view, method == "oracle" ? "" : method, file,
+                                                drivers.back()->options()));
+            }
+            std::vector<std::unique_ptr<shadelab::RenderTarget>> targets;
+            std::vector<std::function<void()>> frames;
+            for (std::size_t i = 0; i < drivers.size(); ++i) {
+              targets.push_back(std::make_unique<shadelab::RenderTarget>(size, size));
+              frames.emplace_back([&, i] { drivers[i]->render(*targets[i]); });
+            }
+            const double load_before = load_average();
+            const std::vector<FrameTimes> times = time_interleaved(frames, config.budget);
+            const double load_after = load_average();
+            std::optional<shadelab::reference::ReferenceImage> reference;
+            if (lights <= config.reference_max_lights) {
+              reference = shadelab::reference::render_reference(shadelab::load_view(file, model.options),
+                                                                model, size, size);
+            }
+            const shadelab::Image naive = targets[0]->read();
+            std::vector<Result> results;
+            for (std::size_t i = 0; i < drivers.size(); ++i) {
+              Result r;
+              r.suite = std::string("many_lights_") + layout_name(layout);
+              r.variant = methods[i];
+              r.chapter = chapter_name;
+              r.width = size;
+              r.height = size;
+              r.lights = lights;
+              r.time = times[i];
+              r.load = (load_before + load_after) / 2.0;
+              const shadelab::Image image = targets[i]->read();
+              if (reference) copy_metrics(r, shadelab::reference::compare_to_reference(image, *reference, {true}));
+              const bool identical =
+                  image.pixels.size() == naive.pixels.size() &&
+                  std::memcmp(image.pixels.data(), naive.pixels.data(),
+                              image.pixels.size() * sizeof(glm::vec4)) == 0;
+              std::ostringstream note;
+              note.precision(3);
+              const double per_pixel = methods[i] == "oracle"
+                                           ? 0.0
+                                           : mean_list_length(drivers[i]->scene(), methods[i], size, 16, 16);
+              note << drivers[i]->scene().objects.size() << " objects; "
+                   << (methods[i] == "oracle" ? std::string("exact per-pixel lists")
+                                              : "lists hold " + std::to_string(per_pixel).substr(0, 6) +
+                                                    " lights on average")
+                   << (identical ? "; bit-identical to naive" : "; differs from naive");
+              r.note = note.str();
+              results.push_back(r);
+            }
+            return results;
+          }};
+}
+
+// Classic attenuation never reaches 0: per-object lists with a cut-off epsilon trade error for
+// time (layout a, 256 lights).
+Task cut_off_task(const std::string& variant, float epsilon, const std::string& attenuation,
+                  const Config& config) {
+  return {"10_light_culling", "attenuation: " + variant, [=, &config] {
+            const shadelab::ChapterInfo& chapter = shadelab::registered_chapter("10_light_culling");
+            shadelab::Pipeline driver(make_object_list_lesson({attenuation == "range", epsilon}),
+                                      chapter);
+            const json view = many_lights_view(Layout::objects, 256, attenuation);
+            std::string name = "attenuation_" + variant;
+            for (char& c : name) c = (c == ' ' || c == ',') ? '_' : c;
+            Result r = measure(driver, view, name, "10_light_culling", config.many_size,
+                               config.many_size, config);
+            r.suite = "attenuation";
             r.variant = variant;
-            r.note = std::to_string(config.grid * config.grid) + " spheres, " +
-                     std::to_string(config.lights) + " lights";
-            return r;
+            r.lights = 256;
+            r.load = load_average();
+            r.note = "64 spheres, 256 lights, per-object lists";
+            return std::vector<Result>{r};
           }};
 }
 
@@ -165,7 +290,7 @@ Task normal_matrix_task(const std::string& form, bool uniform, const Config& con
             r.chapter = "03_inverse_transpose";
             r.note = std::to_string(r.time.median_ms * 1e6) + " ns per matrix; worst normal " +
                      std::to_string(worst * 180.0 / M_PI) + " degrees off";
-            return r;
+            return std::vector<Result>{r};
           }};
 }
 
@@ -203,21 +328,16 @@ std::vector<Task> all_tasks(const Config& config) {
       tasks.push_back(normal_matrix_task(form, uniform, config));
     }
   }
-  tasks.push_back(many_lights_task("many_lights", "naive", LightPath::naive, "range", 0, config));
-  tasks.push_back(many_lights_task("many_lights", "culled", LightPath::culled, "range", 0, config));
-  tasks.push_back(many_lights_task("many_lights", "culled+specialised", LightPath::specialised,
-                                   "range", 0, config));
-  tasks.push_back(many_lights_task("many_lights", "ideal", LightPath::ideal, "range", 0, config));
-  tasks.push_back(many_lights_task("attenuation", "classic, no cut-off", LightPath::naive,
-                                   "classic", 0, config));
+  for (const Layout layout : config.layouts) {
+    for (const int lights : config.light_counts) tasks.push_back(many_lights_task(layout, lights, config));
+  }
+  tasks.push_back(cut_off_task("classic, no cut-off", 0.0F, "classic", config));
   for (const float epsilon : {1e-1F, 1e-2F, 1e-3F, 1e-4F}) {
     std::ostringstream label;
     label << "classic, cut-off " << epsilon;
-    tasks.push_back(many_lights_task("attenuation", label.str(), LightPath::specialised, "classic",
-                                     epsilon, config));
+    tasks.push_back(cut_off_task(label.str(), epsilon, "classic", config));
   }
-  tasks.push_back(many_lights_task("attenuation", "range (exact cut-off)", LightPath::specialised,
-                                   "range", 0, config));
+  tasks.push_back(cut_off_task("range (exact cut-off)", 0.0F, "range", config));
   return tasks;
 }
 
@@ -227,7 +347,7 @@ bool selected(const std::string& chapter, const std::vector<std::string>& wanted
     const std::string padded = w.size() == 1 ? "0" + w : w;
     if (chapter.rfind(padded, 0) == 0 || chapter.find(w) != std::string::npos) return true;
     // Chapters 07 and 08 teach attenuation and spots: the many-lights rows belong to them too.
-    if ((padded == "07" || padded == "08") && chapter == "09_light_structs") return true;
+    if ((padded == "07" || padded == "08") && chapter == "10_light_culling") return true;
   }
   return false;
 }
@@ -251,19 +371,24 @@ int main(int argc, char** argv) {
     if (smoke) {
       config.sizes = {64};
       config.segments = {8, 32};
-      config.grid = 4;
-      config.lights = 64;
+      config.light_counts = {16, 64};
+      config.layouts = {Layout::objects, Layout::plane};
       config.many_size = 64;
       config.budget = {0, 1, 1, 0.0};
     } else if (quick) {
       config.sizes = {128, 256};
       config.segments = {8, 16, 32, 64, 128, 256};
-      config.budget = {2, 5, 40, 0.25};
+      config.light_counts = {256};
+      config.layouts = {Layout::objects, Layout::plane};
+      config.many_size = 512;
+      config.budget = {2, 10, 40, 0.5};
     } else {
       config.sizes = {128, 256, 512};
       config.segments = {8, 16, 32, 64, 128, 256};
+      config.light_counts = {16, 64, 256, 1024, 4096};
+      config.layouts = {Layout::objects, Layout::plane, Layout::room};
       config.many_size = 512;
-      config.budget = {5, 20, 300, 2.0};
+      config.budget = {3, 20, 300, 1.0};
     }
     const auto context = shadelab::make_offscreen_context(shadelab::Backend::automatic);
     const Machine machine{gl_renderer(), cpu_model()};
@@ -275,16 +400,16 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < tasks.size(); ++i) {
       std::cerr << "\rbench [" << i + 1 << "/" << tasks.size() << "] " << tasks[i].label
                 << "\033[K" << std::flush;
-      results.push_back(tasks[i].run());
+      for (Result& r : tasks[i].run()) results.push_back(std::move(r));
     }
     std::cerr << "\n";
     write_csv(results, machine, fs::path(out) / "bench.csv");
     write_svg(results, machine, fs::path(out) / "bench.svg");
     std::cout << "machine: " << machine.renderer << "; " << machine.cpu << "\n";
     for (const Result& r : results) {
-      std::printf("%-20s %-36s %10.4f ms [%.4f, %.4f]  max %6.1f  rmse %7.3f\n", r.suite.c_str(),
-                  r.variant.c_str(), r.time.median_ms, r.time.p10_ms, r.time.p90_ms, r.max_8bit,
-                  r.rmse_8bit);
+      std::printf("%-20s %-36s %5d %10.4f ms [%.4f, %.4f] cpu %9.3f  max %6.1f  rmse %7.3f\n",
+                  r.suite.c_str(), r.variant.c_str(), r.lights, r.time.median_ms, r.time.p10_ms,
+                  r.time.p90_ms, r.time.cpu_median_ms, r.max_8bit, r.rmse_8bit);
     }
     std::cout << "wrote " << (fs::path(out) / "bench.csv").string() << " and "
               << (fs::path(out) / "bench.svg").string() << "\n";

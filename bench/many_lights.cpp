@@ -1,140 +1,224 @@
 #include "bench/many_lights.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <map>
+#include <utility>
 #include <vector>
 
-#include "common/lighting/light_uniforms.hpp"
+#include <glm/geometric.hpp>
+
 #include "07_attenuation/attenuation.hpp"
-#include "09_light_structs/light_buffer.hpp"
+#include "10_light_culling/light_lists.hpp"
+#include "10_light_culling/tile_bounds.hpp"
+#include "common/lighting/light_uniforms.hpp"
 
 namespace bench {
 
-nlohmann::json many_lights_view(int grid, int lights, const std::string& attenuation) {
-  const double spacing = 1.5;
-  const double half = (grid - 1) * spacing / 2;
-  nlohmann::json view = {
-      {"camera", {{"position", {0, half * 1.9 + 2, half * 0.9 + 1}}, {"target", {0, 0, 0}}}},
-      {"ambient", {0.02, 0.02, 0.03}},
-      {"options", {{"attenuation", attenuation}}}};
-  for (int i = 0; i < grid * grid; ++i) {
-    view["objects"].push_back({{"position", {(i % grid) * spacing - half, 0, (i / grid) * spacing - half}},
-                               {"scale", 0.55},
-                               {"segments", 32},
-                               {"color", {0.6 + 0.3 * ((i * 7) % 5) / 4.0, 0.7, 0.8}},
-                               {"shininess", 24}});
+const char* layout_name(Layout layout) {
+  switch (layout) {
+    case Layout::objects: return "a_objects";
+    case Layout::plane: return "b_plane";
+    case Layout::room: return "c_room";
   }
-  // A deterministic scatter (golden-angle steps) over the grid, just above the spheres.
-  for (int i = 0; i < lights; ++i) {
-    const double u = std::fmod(i * 0.618034, 1.0);
-    const double v = std::fmod(i * 0.754878 + 0.1, 1.0);
-    nlohmann::json light = {{"type", i % 2 == 0 ? "point" : "spot"},
-                            {"position", {(u - 0.5) * 2 * (half + 0.5), 0.9, (v - 0.5) * 2 * (half + 0.5)}},
-                            {"range", 1.1 + 0.3 * std::fmod(i * 0.37, 1.0)},
-                            {"quadratic", 6.0},
-                            {"linear", 1.0},
-                            {"color", {0.4 + 0.6 * u, 0.5, 0.4 + 0.6 * v}},
-                            {"intensity", 0.6}};
-    if (i % 2 == 1) light["direction"] = {std::cos(i * 2.1) * 0.6, -1.0, std::sin(i * 2.1) * 0.6};
-    view["lights"].push_back(light);
+  return "";
+}
+
+namespace {
+
+// A deterministic scatter (golden-ratio steps) in [0, 1)^2.
+std::pair<double, double> scatter(int i) {
+  return {std::fmod(i * 0.618034, 1.0), std::fmod(i * 0.754878 + 0.1, 1.0)};
+}
+
+nlohmann::json light_at(int i, double x, double y, double z, double range) {
+  const auto [u, v] = scatter(i);
+  nlohmann::json light = {{"type", i % 2 == 0 ? "point" : "spot"},
+                          {"position", {x, y, z}},
+                          {"range", range},
+                          {"quadratic", 6.0},
+                          {"linear", 1.0},
+                          {"color", {0.4 + 0.6 * u, 0.5, 0.4 + 0.6 * v}},
+                          {"intensity", 0.8}};
+  if (i % 2 == 1) light["direction"] = {std::cos(i * 2.1) * 0.6, -1.0, std::sin(i * 2.1) * 0.6};
+  return light;
+}
+
+}  // namespace
+
+nlohmann::json many_lights_view(Layout layout, int lights, const std::string& attenuation) {
+  nlohmann::json view = {{"ambient", {0.02, 0.02, 0.03}},
+                         {"options", {{"attenuation", attenuation}}}};
+  // Ranges shrink as lights are added, so the light reaching a pixel stays about the same and
+  // the cost of a method that follows the reaching lights stays flat: range ~ 1 / sqrt(count).
+  const double shrink = std::sqrt(256.0 / std::max(lights, 1));
+  if (layout == Layout::objects) {
+    const int grid = 8;
+    const double spacing = 1.5;
+    const double half = (grid - 1) * spacing / 2;
+    view["camera"] = {{"position", {0, half * 1.9 + 2, half * 0.9 + 1}}, {"target", {0, 0, 0}}};
+    for (int i = 0; i < grid * grid; ++i) {
+      view["objects"].push_back(
+          {{"position", {(i % grid) * spacing - half, 0, (i / grid) * spacing - half}},
+           {"scale", 0.55}, {"segments", 32}, {"color", {0.6 + 0.3 * ((i * 7) % 5) / 4.0, 0.7, 0.8}},
+           {"shininess", 24}});
+    }
+    for (int i = 0; i < lights; ++i) {
+      const auto [u, v] = scatter(i);
+      view["lights"].push_back(light_at(i, (u - 0.5) * 2 * (half + 0.5), 0.9,
+                                        (v - 0.5) * 2 * (half + 0.5),
+                                        (1.1 + 0.3 * std::fmod(i * 0.37, 1.0)) * shrink));
+    }
+  } else if (layout == Layout::plane) {
+    view["camera"] = {{"position", {0, 7, 11}}, {"target", {0, 0, -1}}, {"fov_y", 50},
+                      {"far", 60}};
+    view["objects"].push_back({{"mesh", "plane"}, {"scale", 20}, {"shininess", 16}});
+    for (int i = 0; i < lights; ++i) {
+      const auto [u, v] = scatter(i);
+      view["lights"].push_back(light_at(i, (u - 0.5) * 36, 0.3, (v - 0.5) * 36,
+                                        (0.8 + 0.6 * std::fmod(i * 0.37, 1.0)) * shrink));
+    }
+  } else {
+    view["camera"] = {{"position", {0, 3.0, 7.5}}, {"target", {0, 1.0, 0}}, {"fov_y", 55}};
+    view["objects"] = {
+        {{"mesh", "plane"}, {"scale", 4}},
+        {{"mesh", "plane"}, {"position", {0, 2, -4}}, {"rotation", {90, 0, 0}}, {"scale", {4, 1, 2}}},
+        {{"mesh", "plane"}, {"position", {-4, 2, 0}}, {"rotation", {0, 0, -90}}, {"scale", {2, 1, 4}}},
+        {{"mesh", "plane"}, {"position", {4, 2, 0}}, {"rotation", {0, 0, 90}}, {"scale", {2, 1, 4}}},
+        {{"mesh", "cube"}, {"position", {-1.6, 0.6, -1.2}}, {"scale", 0.6}},
+        {{"mesh", "sphere"}, {"position", {1.4, 0.7, -0.8}}, {"scale", 0.7}},
+        {{"mesh", "torus"}, {"position", {0.2, 0.3, 1.2}}, {"scale", 0.9}}};
+    view["lights"].push_back({{"type", "directional"}, {"direction", {-0.3, -1, -0.4}},
+                              {"intensity", 0.1}});
+    for (int i = 1; i < lights; ++i) {
+      const auto [u, v] = scatter(i);
+      view["lights"].push_back(light_at(i, (u - 0.5) * 7.4, 0.15 + 3.4 * std::fmod(i * 0.41, 1.0),
+                                        (v - 0.5) * 7.4,
+                                        (0.5 + 0.4 * std::fmod(i * 0.29, 1.0)) * shrink));
+    }
   }
   return view;
 }
 
 namespace {
 
-class ManyLights final : public shadelab::Lesson {
+// Chapter 10's shader and buffers with lists this lesson builds itself.
+class ListedLights : public shadelab::Lesson {
  public:
-  ManyLights(LightPath path, const lesson::CullRule& rule) : path_(path), rule_(rule) {}
-
   void declare(shadelab::OptionSet& options) override {
-    lesson::declare_attenuation_options(options);  // the options chapter 09 reads
+    lesson::declare_attenuation_options(options);  // the options chapter 10's shader reads
   }
 
   void setup(shadelab::ShaderLibrary& shaders, const shadelab::Scene& scene) override {
-    shaders_ = &shaders;
     objects_.load(scene);
-    buffer_ = std::make_unique<lesson::ObjectLightBuffer>();
+    buffers_ = std::make_unique<lesson::LightListBuffers>();
+    program_ = &shaders.program({"03_inverse_transpose/world_normals.vert", "light_culling.frag", {}});
     for (const shadelab::SceneObject& object : scene.objects) {
       bounds_.push_back(lesson::world_bounds(object));
-    }
-    rule_.range_attenuation = !scene.view.options.is("attenuation", "classic");
-    const auto total = static_cast<int>(scene.view.lights.size());
-    all_lights_ = &program(total);
-    if (path_ == LightPath::naive) {  // one full list per object, sent once: no per-frame work
-      lists_.assign(bounds_.size(), std::vector<std::uint32_t>(scene.view.lights.size()));
-      for (auto& list : lists_) {
-        for (std::size_t i = 0; i < list.size(); ++i) list[i] = static_cast<std::uint32_t>(i);
-      }
-      buffer_->upload(scene.view.lights, lists_, total);
-    }
-    if (path_ == LightPath::ideal) {
-      const int longest = cull(scene.view.lights);
-      ideal_ = &program(longest);
-      buffer_->upload(scene.view.lights, lists_, longest);
     }
   }
 
   void draw(const shadelab::Frame& frame) override {
-    const std::vector<shadelab::LightSpec>& lights = frame.scene.view.lights;
-    const shadelab::ShaderProgram* used = ideal_;
-    if (path_ == LightPath::naive) {
-      used = all_lights_;
-    } else if (path_ == LightPath::culled) {
-      cull(lights);
-      buffer_->upload(lights, lists_, static_cast<int>(lights.size()));
-      used = all_lights_;
-    } else if (path_ == LightPath::specialised) {
-      const int longest = lesson::specialised_max_lights(static_cast<std::size_t>(cull(lights)));
-      used = &program(longest);
-      buffer_->upload(lights, lists_, longest);
-    }
-    used->bind_uniform_block("LightBlock", lesson::kLightBlockBinding);
-    used->use();
-    lesson::set_attenuation_options(*used, frame.options);
-    objects_.draw_without_lights(*used, frame, [&](std::size_t i) { buffer_->bind(i); });
+    if (lists_.cells.empty()) lists_ = build(frame);  // once: nothing per frame
+    buffers_->upload(frame.scene.view.lights, lists_);
+    buffers_->bind(*program_);
+    lesson::set_attenuation_options(*program_, frame.options);
+    program_->set("u_slice_count", per_pixel_ ? 1 : 0);
+    program_->set("u_tile_size", 1);
+    program_->set("u_tiles_x", frame.size.x);
+    program_->set("u_tiles_y", frame.size.y);
+    program_->set("u_output", 0);
+    objects_.draw_without_lights(*program_, frame, [&](std::size_t object) {
+      if (per_pixel_) return;
+      program_->set("u_list_offset", lists_.cells.at(object).x);
+      program_->set("u_list_count", lists_.cells.at(object).y);
+    });
+  }
+
+ protected:
+  virtual lesson::LightLists build(const shadelab::Frame& frame) = 0;
+
+  bool per_pixel_ = false;
+  std::vector<shadelab::BoundingSphere> bounds_;
+
+ private:
+  lesson::LitObjects objects_;
+  std::unique_ptr<lesson::LightListBuffers> buffers_;
+  const shadelab::ShaderProgram* program_ = nullptr;
+  lesson::LightLists lists_;
+};
+
+class Oracle final : public ListedLights {
+ public:
+  explicit Oracle(shadelab::reference::ReferenceImage reference)
+      : reference_(std::move(reference)) {
+    per_pixel_ = true;
   }
 
  private:
-  // Fills lists_; returns the longest list's length.
-  int cull(const std::vector<shadelab::LightSpec>& lights) {
-    lists_.clear();
-    std::size_t longest = 1;
-    for (const shadelab::BoundingSphere& bounds : bounds_) {
-      lists_.push_back(lesson::lights_reaching(lights, bounds, rule_));
-      longest = std::max(longest, lists_.back().size());
+  // Each pixel's list: the lights whose exact contribution at the reference's hit point may be
+  // non-zero (light_reaches on a sphere of 1% of the distance to the eye, for the difference
+  // between the exact surface and its tessellation). Candidates come from 16-pixel tile lists,
+  // which hold every light that reaches a pixel of the tile.
+  lesson::LightLists build(const shadelab::Frame& frame) override {
+    const std::vector<shadelab::LightSpec>& lights = frame.scene.view.lights;
+    const lesson::CullRule rule{!frame.options.is("attenuation", "classic")};
+    const lesson::TileGrid grid = lesson::make_tile_grid(frame.size, 16, frame.projection,
+                                                         frame.scene.view.camera.near_plane);
+    const lesson::LightLists tiles =
+        lesson::grid_lists(lights, frame.view, grid, lesson::make_depth_slices(1, 1, 2), rule);
+    lesson::LightLists lists;
+    const int width = frame.size.x;
+    const int height = frame.size.y;
+    lists.cells.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
+    double total = 0.0;
+    for (int row = 0; row < height; ++row) {  // rows bottom up, as gl_FragCoord counts them
+      for (int x = 0; x < width; ++x) {
+        const std::size_t cell = static_cast<std::size_t>(row) * static_cast<std::size_t>(width) +
+                                 static_cast<std::size_t>(x);
+        lists.cells[cell] = {static_cast<int>(lists.indices.size()), 0};
+        const std::size_t pixel = reference_.index(x, height - 1 - row);
+        if (reference_.coverage[pixel] == shadelab::reference::Coverage::background) continue;
+        const glm::vec3 hit(reference_.position[pixel]);
+        const float slack = 0.01F * glm::length(hit - frame.camera_position) + 1e-3F;
+        const glm::ivec2 tile = glm::ivec2(x, row) / 16;
+        const glm::ivec2 candidates = tiles.cells[static_cast<std::size_t>(tile.y * grid.count.x + tile.x)];
+        for (int k = 0; k < candidates.y; ++k) {
+          const std::int32_t light = tiles.indices[static_cast<std::size_t>(candidates.x + k)];
+          if (lesson::light_reaches(lights[static_cast<std::size_t>(light)], {hit, slack}, rule)) {
+            lists.indices.push_back(light);
+            ++lists.cells[cell].y;
+          }
+        }
+        total += lists.cells[cell].y;
+      }
     }
-    return static_cast<int>(longest);
+    lists.mean_length = total / static_cast<double>(lists.cells.size());
+    return lists;
   }
 
-  const shadelab::ShaderProgram& program(int max_lights) {
-    const shadelab::ShaderProgram*& found = programs_[max_lights];
-    if (found == nullptr) {
-      found = &shaders_->program({"03_inverse_transpose/world_normals.vert", "light_structs.frag",
-                                  {"MAX_LIGHTS " + std::to_string(max_lights)}});
-    }
-    return *found;
+  shadelab::reference::ReferenceImage reference_;
+};
+
+class ObjectLists final : public ListedLights {
+ public:
+  explicit ObjectLists(const lesson::CullRule& rule) : rule_(rule) {}
+
+ private:
+  lesson::LightLists build(const shadelab::Frame& frame) override {
+    return lesson::object_lists(frame.scene.view.lights, bounds_, rule_);
   }
 
-  LightPath path_;
   lesson::CullRule rule_;
-  shadelab::ShaderLibrary* shaders_ = nullptr;
-  lesson::LitObjects objects_;
-  std::unique_ptr<lesson::ObjectLightBuffer> buffer_;
-  std::vector<shadelab::BoundingSphere> bounds_;
-  std::vector<std::vector<std::uint32_t>> lists_;
-  std::map<int, const shadelab::ShaderProgram*> programs_;
-  const shadelab::ShaderProgram* all_lights_ = nullptr;
-  const shadelab::ShaderProgram* ideal_ = nullptr;
 };
 
 }  // namespace
 
-std::unique_ptr<shadelab::Lesson> make_many_lights_lesson(LightPath path,
-                                                          const lesson::CullRule& rule) {
-  return std::make_unique<ManyLights>(path, rule);
+std::unique_ptr<shadelab::Lesson> make_oracle_lesson(shadelab::reference::ReferenceImage reference) {
+  return std::make_unique<Oracle>(std::move(reference));
+}
+
+std::unique_ptr<shadelab::Lesson> make_object_list_lesson(const lesson::CullRule& rule) {
+  return std::make_unique<ObjectLists>(rule);
 }
 
 }  // namespace bench

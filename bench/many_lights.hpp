@@ -1,11 +1,12 @@
-// The many-lights comparison: a grid of spheres under 256 short-range point and spot lights,
-// drawn four ways with chapter 09's shader and light blocks:
-//   naive        every light for every pixel (one program for 256 lights);
-//   culled       each object's block holds only the lights that reach it (culled every frame),
-//                the program still sized for all 256;
-//   specialised  culled, and the program compiled for the longest list (MAX_LIGHTS);
-//   ideal        the lists, blocks and programs computed once in setup, nothing per frame.
-// The classic-attenuation rows cull with an epsilon instead (an approximation, measured).
+// The many-lights comparison (issue 12): three layouts at 16 to 4096 lights, drawn by chapter
+// 10's methods (naive, per_object, tiled, clustered) and by two bench-only variants on chapter
+// 10's shader and buffers:
+//   oracle       each pixel's list holds exactly the lights that reach the reference's hit point
+//                of that pixel (lists built on the CPU, one per pixel): the bound a list method
+//                can approach, not beat;
+//   classic cut-off  per-object lists under the classic curve, which never reaches 0, leaving
+//                out lights whose contribution stays below an epsilon (an approximation whose
+//                error the bench measures).
 #pragma once
 
 #include <memory>
@@ -13,18 +14,24 @@
 
 #include <nlohmann/json.hpp>
 
-#include "09_light_structs/light_culling.hpp"
+#include "10_light_culling/light_culling.hpp"
 #include "common/app/lesson.hpp"
+#include "reference/reference_render.hpp"
 
 namespace bench {
 
-enum class LightPath { naive, culled, specialised, ideal };
+// (a) a grid of small spheres with lights just above them, (b) one large plane (scale 20) with
+// lights 0.3 above it, (c) a room (floor, walls, three objects) with lights of all three types.
+enum class Layout { objects, plane, room };
+const char* layout_name(Layout layout);
 
-// The scene: `grid` x `grid` spheres and `lights` lights (half point, half spot), each with a
-// range and classic coefficients, so one scene serves both attenuation modes.
-nlohmann::json many_lights_view(int grid, int lights, const std::string& attenuation);
+// The scene of `lights` lights in `layout`, each light with a range and classic coefficients,
+// so one scene serves both attenuation modes.
+nlohmann::json many_lights_view(Layout layout, int lights, const std::string& attenuation);
 
-std::unique_ptr<shadelab::Lesson> make_many_lights_lesson(LightPath path,
-                                                          const lesson::CullRule& rule);
+// Per-pixel exact lists from `reference` (its hit points), for the oracle.
+std::unique_ptr<shadelab::Lesson> make_oracle_lesson(shadelab::reference::ReferenceImage reference);
+// Per-object lists with `rule` (classic cut-off rows).
+std::unique_ptr<shadelab::Lesson> make_object_list_lesson(const lesson::CullRule& rule);
 
 }  // namespace bench

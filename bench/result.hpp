@@ -12,6 +12,7 @@ struct Result {
   std::string variant;  // "per_vertex 32 seg 256px"
   std::string chapter;
   int segments = 0;  // the sphere's tessellation, 0 where not a sphere sweep
+  int lights = 0;    // the scene's light count, 0 where not a many-lights row
   int width = 0;
   int height = 0;
   FrameTimes time;
@@ -19,6 +20,7 @@ struct Result {
   double max_8bit = -1;
   double p99_8bit = -1;
   double rmse_8bit = -1;
+  double load = -1;  // the 1-minute load average while it ran (getloadavg)
   std::string note;
 };
 

@@ -88,6 +88,7 @@ ReferenceImage render_reference(const View& view, const ChapterModel& chapter, i
   out.coverage.assign(count, Coverage::background);
   out.part.assign(count, -1);
   out.approximate.assign(count, false);
+  out.position.assign(count, Vec3(0.0));
 
   std::vector<Object> objects;
   objects.reserve(view.objects.size());
@@ -134,6 +135,7 @@ ReferenceImage render_reference(const View& view, const ChapterModel& chapter, i
       const LightingModel& model = models[view.split && x >= width / 2 ? 1 : 0];
       SurfacePoint point;
       point.position = eye + hit.t * direction;
+      out.position[i] = point.position;
       point.normal = glm::normalize(hit_object->normal_matrix * hit.normal);
       point.color = Vec3(hit_object->spec->color);
       point.shininess = static_cast<double>(hit_object->spec->shininess);

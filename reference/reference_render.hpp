@@ -26,6 +26,7 @@ struct ReferenceImage {
   std::vector<Coverage> coverage;  // per pixel
   std::vector<int> part;           // object * 64 + smooth piece, -1 without a surface
   std::vector<bool> approximate;   // rendered with an option the reference does not reproduce
+  std::vector<Vec3> position;      // the world-space hit point (where coverage is not background)
   [[nodiscard]] std::size_t index(int x, int y) const {
     return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
            static_cast<std::size_t>(x);

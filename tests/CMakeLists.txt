@@ -206,13 +206,13 @@ target_compile_definitions(reference_stress PRIVATE
   SHADELAB_STRESS_OUT="${TEST_OUTPUT}/stress")
 doctest_discover_tests(reference_stress ADD_LABELS 1 PROPERTIES LABELS "stress;reference")
 
-# --- chapter 09's light culling changes no pixel: culled and unculled float renders bit-identical --
+# --- chapter 10's light culling changes no pixel: every method's float render bit-identical to naive
 add_executable(culling_check culling_check.cpp)
-target_link_libraries(culling_check PRIVATE 09_light_structs_lesson shadelab_warnings)
-file(GLOB culling_views CONFIGURE_DEPENDS ${SHADELAB_CHAPTERS_DIR}/09_light_structs/views/*.json)
-add_test(NAME culling/09_light_structs
+target_link_libraries(culling_check PRIVATE 10_light_culling_lesson shadelab_warnings)
+file(GLOB culling_views CONFIGURE_DEPENDS ${SHADELAB_CHAPTERS_DIR}/10_light_culling/views/*.json)
+add_test(NAME culling/10_light_culling
          COMMAND culling_check --out ${TEST_OUTPUT}/culling ${culling_views})
-set_tests_properties(culling/09_light_structs PROPERTIES LABELS "09_light_structs;culling")
+set_tests_properties(culling/10_light_culling PROPERTIES LABELS "10_light_culling;culling")
 
 # --- the framework's layers include one way only (common/CMakeLists.txt) ------------------------
 add_test(NAME framework/layers

@@ -1,7 +1,8 @@
-// culling_check: chapter 09 with "culling": "on" must draw exactly the image of "culling":
-// "off", to the bit, since a culled light is one whose contribution is exactly 0. Renders each
-// view given (and a generated scene of many short-range point and spot lights) both ways to float
-// images (written as PFM next to --out) and fails on any difference.
+// culling_check: chapter 10's methods "per_object", "tiled" and "clustered" must draw exactly the
+// image of "naive", to the bit, since a culled light is one whose contribution is exactly 0.
+// Renders each view given (and a generated scene of many short-range point and spot lights) every
+// way to float images (written as PFM next to --out, shaded output whatever the view asks) and
+// fails on any difference. Tiles of 8 pixels, so that a 128-pixel image has many.
 //   culling_check --out DIR VIEW.json...
 #include <nlohmann/json.hpp>
 
@@ -50,9 +51,11 @@ nlohmann::json generated_view() {
   return view;
 }
 
-Image render_with(Pipeline& driver, nlohmann::json view, const std::string& culling,
+Image render_with(Pipeline& driver, nlohmann::json view, const std::string& method,
                   const fs::path& name) {
-  view["options"]["culling"] = culling;
+  view["options"]["method"] = method;
+  view["options"]["output"] = "shaded";
+  view["options"]["tile_size"] = 8;
   driver.setup(parse_view(view.dump(), name, driver.options()));
   const RenderTarget target(kSize, kSize);
   driver.render(target);
@@ -91,17 +94,19 @@ int main(int argc, char** argv) {
     const auto context = make_offscreen_context(Backend::automatic);
     bool ok = true;
     for (const auto& [name, view] : views) {
-      Pipeline off("09_light_structs");
-      Pipeline on("09_light_structs");
-      const Image unculled = render_with(off, view, "off", name + ".json");
-      const Image culled = render_with(on, view, "on", name + ".json");
-      write_pfm(unculled, out / (name + "_off.pfm"));
-      write_pfm(culled, out / (name + "_on.pfm"));
-      float max_difference = 0.0F;
-      const long differ = differing_pixels(unculled, culled, max_difference);
-      std::cout << name << ": " << differ << " pixels differ, max difference " << max_difference
-                << "\n";
-      ok = ok && differ == 0;
+      Pipeline naive_driver("10_light_culling");
+      const Image naive = render_with(naive_driver, view, "naive", name + ".json");
+      write_pfm(naive, out / (name + "_naive.pfm"));
+      for (const char* method : {"per_object", "tiled", "clustered"}) {
+        Pipeline driver("10_light_culling");
+        const Image culled = render_with(driver, view, method, name + ".json");
+        write_pfm(culled, out / (name + "_" + method + ".pfm"));
+        float max_difference = 0.0F;
+        const long differ = differing_pixels(naive, culled, max_difference);
+        std::cout << name << " " << method << ": " << differ << " pixels differ from naive, max "
+                  << "difference " << max_difference << "\n";
+        ok = ok && differ == 0;
+      }
     }
     return ok ? 0 : 1;
   } catch (const std::exception& error) {

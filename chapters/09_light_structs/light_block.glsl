@@ -3,8 +3,8 @@
 // the driver for the offsets and compares them with the C++ offsetof values.
 #include "light_type.h"
 
-// A program specialised to a scene (light_culling.hpp) compiles with its own, smaller or larger,
-// MAX_LIGHTS; 64 is what lesson::LightBuffer sends.
+// 64 is what lesson::LightBuffer sends; a program that includes this file only for the struct may
+// define a smaller MAX_LIGHTS.
 #ifndef MAX_LIGHTS
 #define MAX_LIGHTS 64
 #endif

@@ -4,7 +4,7 @@
 // the driver for the offsets and compares them with the C++ offsetof values.
 #include "light_type.h"
 
-#ifndef MAX_LIGHTS  // the culled draw compiles its own (light_culling.hpp)
+#ifndef MAX_LIGHTS  // a program that needs only the struct may define a smaller one
 #define MAX_LIGHTS 64
 #endif
 

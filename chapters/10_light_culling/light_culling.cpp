@@ -1,12 +1,8 @@
-#include "09_light_structs/light_culling.hpp"
+#include "10_light_culling/light_culling.hpp"
 
 #include <glm/geometric.hpp>
 
 #include <algorithm>
-#include <cstring>
-
-#include "09_light_structs/light_buffer.hpp"
-#include "common/core/error.hpp"
 
 namespace lesson {
 namespace {
@@ -58,58 +54,6 @@ std::vector<std::uint32_t> lights_reaching(const std::vector<shadelab::LightSpec
     if (light_reaches(lights[i], bounds, rule)) list.push_back(static_cast<std::uint32_t>(i));
   }
   return list;
-}
-
-ObjectLightBuffer::ObjectLightBuffer() { glGenBuffers(1, &id_); }
-
-ObjectLightBuffer::~ObjectLightBuffer() { glDeleteBuffers(1, &id_); }
-
-void ObjectLightBuffer::upload(const std::vector<shadelab::LightSpec>& lights,
-                               const std::vector<std::vector<std::uint32_t>>& lists,
-                               int max_lights) {
-  GLint alignment = 256;
-  glGetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, &alignment);
-  // The block as light_block.glsl declares it with this MAX_LIGHTS: the count's 16 bytes, then
-  // 64 bytes per Light (the static_asserts in light_buffer.hpp).
-  block_size_ = 16 + static_cast<GLsizeiptr>(sizeof(Light)) * max_lights;
-  stride_ = (block_size_ + alignment - 1) / alignment * alignment;
-  std::vector<unsigned char> bytes(static_cast<std::size_t>(stride_) * lists.size(), 0);
-  for (std::size_t object = 0; object < lists.size(); ++object) {
-    const std::vector<std::uint32_t>& list = lists[object];
-    if (list.size() > static_cast<std::size_t>(max_lights)) {
-      throw shadelab::Error("object " + std::to_string(object) + " has " +
-                            std::to_string(list.size()) + " lights, MAX_LIGHTS is " +
-                            std::to_string(max_lights));
-    }
-    unsigned char* block = bytes.data() + static_cast<std::size_t>(stride_) * object;
-    const auto count = static_cast<std::int32_t>(list.size());
-    std::memcpy(block, &count, sizeof(count));
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      const Light light = pack_light(lights[list[i]]);
-      std::memcpy(block + 16 + sizeof(Light) * i, &light, sizeof(Light));
-    }
-  }
-  if (bytes == sent_) return;  // a still frame sends nothing
-  glBindBuffer(GL_UNIFORM_BUFFER, id_);
-  if (bytes.size() != sent_.size()) {
-    glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(bytes.size()), bytes.data(),
-                 GL_DYNAMIC_DRAW);
-  } else {
-    glBufferSubData(GL_UNIFORM_BUFFER, 0, static_cast<GLsizeiptr>(bytes.size()), bytes.data());
-  }
-  glBindBuffer(GL_UNIFORM_BUFFER, 0);
-  sent_ = std::move(bytes);
-}
-
-void ObjectLightBuffer::bind(std::size_t object) const {
-  glBindBufferRange(GL_UNIFORM_BUFFER, kLightBlockBinding, id_,
-                    stride_ * static_cast<GLintptr>(object), block_size_);
-}
-
-int specialised_max_lights(std::size_t n) {
-  int max = 1;
-  while (static_cast<std::size_t>(max) < n) max *= 2;
-  return max;
 }
 
 }  // namespace lesson

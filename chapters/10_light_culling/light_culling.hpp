@@ -1,14 +1,13 @@
-// Chapter 09, optimised: each object is drawn with only the lights that can reach it. A light is
-// left out only where its contribution is exactly zero, so the image does not change by a single
-// bit (tests/culling_check.cpp), while a pixel of a scene with many short-range lights loops over
-// a few lights instead of all of them.
+// Chapter 10, first step: per-object culling. Each object is drawn with only the lights that can
+// reach its bounding sphere. A light is left out only where its contribution is exactly zero, so
+// the image does not change by a single bit (tests/culling_check.cpp), while a pixel of a scene
+// with many short-range lights loops over a few lights instead of all of them.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
-#include "common/platform/gl.hpp"
 #include "common/scene/mesh_data.hpp"
 #include "common/scene/scene.hpp"
 #include "common/scene/view.hpp"
@@ -42,32 +41,5 @@ bool light_reaches(const shadelab::LightSpec& light, const shadelab::BoundingSph
 std::vector<std::uint32_t> lights_reaching(const std::vector<shadelab::LightSpec>& lights,
                                            const shadelab::BoundingSphere& bounds,
                                            const CullRule& rule);
-
-// One light block per object, all in one uniform buffer: the object's light count and lights
-// (lesson::Light, std140, as LightBuffer sends them), each block at an offset the driver accepts
-// for glBindBufferRange. Built once and re-sent only when the lights change.
-class ObjectLightBuffer {
- public:
-  ObjectLightBuffer();
-  ObjectLightBuffer(const ObjectLightBuffer&) = delete;
-  ObjectLightBuffer& operator=(const ObjectLightBuffer&) = delete;
-  ~ObjectLightBuffer();
-
-  // lists[i]: the indices into `lights` for object i. `max_lights` is the shader's MAX_LIGHTS.
-  void upload(const std::vector<shadelab::LightSpec>& lights,
-              const std::vector<std::vector<std::uint32_t>>& lists, int max_lights);
-  // Binds object i's block to kLightBlockBinding.
-  void bind(std::size_t object) const;
-
- private:
-  GLuint id_ = 0;
-  GLsizeiptr stride_ = 0;
-  GLsizeiptr block_size_ = 0;
-  std::vector<unsigned char> sent_;
-};
-
-// The smallest power of two >= n (at least 1): the MAX_LIGHTS of a specialised program, so that
-// lights moving in the window compile a handful of variants, not one per count.
-int specialised_max_lights(std::size_t n);
 
 }  // namespace lesson

@@ -1,0 +1,23 @@
+#version 330 core
+// Chapter 10: chapter 08's lighting over the lights of this pixel's list (light_lists.glsl),
+// read from texture buffers; the list comes from the object, the screen tile or the cluster.
+#include "09_light_structs/light_block.glsl"
+#include "08_point_and_spot_lights/spot.glsl"
+#include "light_lists.glsl"
+
+#define OUTPUT_SHADED 0
+#define OUTPUT_HEAT_MAP 1
+uniform int u_output;
+
+in vec3 v_normal;
+in vec3 v_world_position;
+out vec4 o_color;
+
+void main() {
+  ivec2 list = light_list(v_world_position);
+  if (u_output == OUTPUT_HEAT_MAP) {
+    o_color = vec4(heat_map(list.y), 1.0);
+    return;
+  }
+  o_color = vec4(listed_lighting(normalize(v_normal), v_world_position, list), 1.0);
+}

@@ -1,0 +1,197 @@
+#include "10_light_culling/light_lists.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "09_light_structs/light_buffer.hpp"
+#include "common/core/error.hpp"
+
+namespace lesson {
+
+ListMethod list_method(const std::string& name) {
+  if (name == "naive") return ListMethod::naive;
+  if (name == "per_object") return ListMethod::per_object;
+  if (name == "clustered") return ListMethod::clustered;
+  return ListMethod::tiled;
+}
+
+DepthSlices make_depth_slices(int count, float near_plane, float far_plane) {
+  return {count, near_plane, static_cast<float>(count) / std::log(far_plane / near_plane)};
+}
+
+// [slice-of]
+int slice_of(float depth, const DepthSlices& slices) {
+  if (slices.count <= 1 || depth <= slices.near_plane) return 0;
+  const float slice = std::floor(std::log(depth / slices.near_plane) * slices.scale);
+  return std::clamp(static_cast<int>(std::min(slice, 1e6F)), 0, slices.count - 1);
+}
+// [slice-of]
+
+LightLists single_list(std::size_t light_count) {
+  LightLists lists;
+  lists.cells = {{0, static_cast<int>(light_count)}};
+  lists.indices.resize(light_count);
+  for (std::size_t i = 0; i < light_count; ++i) lists.indices[i] = static_cast<std::int32_t>(i);
+  lists.mean_length = static_cast<double>(light_count);
+  return lists;
+}
+
+LightLists object_lists(const std::vector<shadelab::LightSpec>& lights,
+                        const std::vector<shadelab::BoundingSphere>& objects,
+                        const CullRule& rule) {
+  LightLists lists;
+  for (const shadelab::BoundingSphere& bounds : objects) {
+    const std::vector<std::uint32_t> reaching = lights_reaching(lights, bounds, rule);
+    lists.cells.emplace_back(static_cast<int>(lists.indices.size()),
+                             static_cast<int>(reaching.size()));
+    lists.indices.insert(lists.indices.end(), reaching.begin(), reaching.end());
+  }
+  if (!objects.empty()) {
+    lists.mean_length =
+        static_cast<double>(lists.indices.size()) / static_cast<double>(objects.size());
+  }
+  return lists;
+}
+
+namespace {
+
+// The cells one light may reach: a rectangle of tiles and a range of slices.
+struct CellRange {
+  TileRange tiles;
+  int first_slice = 0;
+  int last_slice = 0;
+};
+
+bool has_cut_off(const shadelab::LightSpec& light, const CullRule& rule) {
+  return light.type != shadelab::LightType::directional && light.range.has_value() &&
+         rule.range_attenuation;
+}
+
+}  // namespace
+
+// [grid-lists]
+LightLists grid_lists(const std::vector<shadelab::LightSpec>& lights, const glm::mat4& view,
+                      const TileGrid& grid, const DepthSlices& slices, const CullRule& rule) {
+  const int tiles = grid.count.x * grid.count.y;
+  const int cell_count = tiles * slices.count;
+  std::vector<CellRange> ranges(lights.size());
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    CellRange& range = ranges[i];
+    range.tiles = {{0, 0}, grid.count - 1};
+    range.last_slice = slices.count - 1;
+    if (!has_cut_off(lights[i], rule)) continue;  // reaches every pixel
+    const glm::vec3 center = glm::vec3(view * glm::vec4(lights[i].position, 1.0F));
+    const float radius = *lights[i].range;
+    range.tiles = sphere_tiles(center, radius, grid);
+    // The sphere's depths, widened by a relative margin for the GPU's float depth and log.
+    const float depth = -center.z;
+    range.first_slice = slice_of((depth - radius) * 0.999F, slices);
+    range.last_slice = slice_of((depth + radius) * 1.001F, slices);
+  }
+  // Two passes, counting then filling, in light order: each cell's list stays sorted.
+  std::vector<int> counts(static_cast<std::size_t>(cell_count), 0);
+  const auto for_each_cell = [&](const CellRange& range, auto&& visit) {
+    if (range.tiles.empty()) return;
+    for (int s = range.first_slice; s <= range.last_slice; ++s) {
+      for (int y = range.tiles.first.y; y <= range.tiles.last.y; ++y) {
+        for (int x = range.tiles.first.x; x <= range.tiles.last.x; ++x) {
+          visit(static_cast<std::size_t>((s * grid.count.y + y) * grid.count.x + x));
+        }
+      }
+    }
+  };
+  for (const CellRange& range : ranges) for_each_cell(range, [&](std::size_t c) { ++counts[c]; });
+  LightLists lists;
+  lists.cells.resize(static_cast<std::size_t>(cell_count));
+  std::size_t total = 0;
+  for (std::size_t c = 0; c < counts.size(); ++c) {
+    lists.cells[c] = {static_cast<int>(total), 0};
+    total += static_cast<std::size_t>(counts[c]);
+  }
+  GLint limit = 1 << 27;
+  glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &limit);
+  if (total > static_cast<std::size_t>(limit)) {
+    throw shadelab::Error("the light lists hold " + std::to_string(total) +
+                          " entries, more than a texture buffer holds on this driver (" +
+                          std::to_string(limit) +
+                          "): give lights a range, or use a larger tile_size or fewer slices");
+  }
+  lists.indices.resize(total);
+  for (std::size_t i = 0; i < ranges.size(); ++i) {
+    for_each_cell(ranges[i], [&](std::size_t c) {
+      glm::ivec2& cell = lists.cells[c];
+      lists.indices[static_cast<std::size_t>(cell.x + cell.y++)] = static_cast<std::int32_t>(i);
+    });
+  }
+  // [grid-lists]
+  double weighted = 0.0;
+  for (int c = 0; c < cell_count; ++c) {
+    const int tile = c % tiles;
+    const int tx = tile % grid.count.x;
+    const int ty = tile / grid.count.x;
+    const int w = std::min(grid.tile_size, grid.image.x - tx * grid.tile_size);
+    const int h = std::min(grid.tile_size, grid.image.y - ty * grid.tile_size);
+    weighted += static_cast<double>(lists.cells[static_cast<std::size_t>(c)].y) * w * h;
+  }
+  lists.mean_length = weighted / (static_cast<double>(grid.image.x) * grid.image.y * slices.count);
+  return lists;
+}
+
+LightListBuffers::LightListBuffers() {
+  for (TextureBuffer* target : {&lights_, &indices_, &cells_}) {
+    glGenBuffers(1, &target->buffer);
+    glGenTextures(1, &target->texture);
+  }
+}
+
+LightListBuffers::~LightListBuffers() {
+  for (TextureBuffer* target : {&lights_, &indices_, &cells_}) {
+    glDeleteTextures(1, &target->texture);
+    glDeleteBuffers(1, &target->buffer);
+  }
+}
+
+void LightListBuffers::send(TextureBuffer& target, GLenum format, const void* data,
+                            std::size_t bytes) {
+  // An empty buffer cannot back a texture; 16 zero bytes read as an empty list or no light.
+  std::vector<unsigned char> copy(std::max<std::size_t>(bytes, 16), 0);
+  if (bytes > 0) std::memcpy(copy.data(), data, bytes);
+  if (copy == target.sent) return;  // a still frame sends nothing
+  glBindBuffer(GL_TEXTURE_BUFFER, target.buffer);
+  glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(copy.size()), copy.data(),
+               GL_DYNAMIC_DRAW);
+  glBindBuffer(GL_TEXTURE_BUFFER, 0);
+  glBindTexture(GL_TEXTURE_BUFFER, target.texture);
+  glTexBuffer(GL_TEXTURE_BUFFER, format, target.buffer);
+  glBindTexture(GL_TEXTURE_BUFFER, 0);
+  target.sent = std::move(copy);
+}
+
+void LightListBuffers::upload(const std::vector<shadelab::LightSpec>& lights,
+                              const LightLists& lists) {
+  std::vector<Light> packed;
+  packed.reserve(lights.size());
+  for (const shadelab::LightSpec& light : lights) packed.push_back(pack_light(light));
+  send(lights_, GL_RGBA32F, packed.data(), packed.size() * sizeof(Light));
+  send(indices_, GL_R32I, lists.indices.data(), lists.indices.size() * sizeof(std::int32_t));
+  send(cells_, GL_RG32I, lists.cells.data(), lists.cells.size() * sizeof(glm::ivec2));
+}
+
+// Units above the ones a chapter's own textures would take.
+constexpr GLint kFirstUnit = 8;
+
+void LightListBuffers::bind(const shadelab::ShaderProgram& program) const {
+  const TextureBuffer* const targets[] = {&lights_, &indices_, &cells_};
+  const char* const names[] = {"u_light_texture", "u_light_indices", "u_light_cells"};
+  for (int i = 0; i < 3; ++i) {
+    glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + kFirstUnit + i));
+    glBindTexture(GL_TEXTURE_BUFFER, targets[i]->texture);
+    program.set(names[i], kFirstUnit + i);
+  }
+  glActiveTexture(GL_TEXTURE0);
+}
+
+}  // namespace lesson

@@ -1,0 +1,81 @@
+#include "10_light_culling/tile_bounds.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace lesson {
+
+TileGrid make_tile_grid(glm::ivec2 image, int tile_size, const glm::mat4& projection,
+                        float near_plane) {
+  TileGrid grid;
+  grid.image = image;
+  grid.tile_size = tile_size;
+  grid.count = (image + tile_size - 1) / tile_size;
+  grid.scale_x = projection[0][0];
+  grid.scale_y = projection[1][1];
+  grid.near_plane = near_plane;
+  return grid;
+}
+
+namespace {
+
+constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+constexpr double kRightAngle = std::numbers::pi / 2.0;
+
+// [axis-bounds]
+// One axis of the sphere's projection, in the plane of that axis and the depth: a circle of
+// centre (c, depth) and radius r, seen from the eye at the origin. The eye sees it under the
+// angles of its centre, atan2(c, depth), plus and minus asin(r / distance): the two tangents.
+// A tangent at angle a meets the plane depth = 1 at t = tan(a) (the perspective divide); one at
+// 90 degrees or more from the viewing direction never meets it, and that side is unbounded. An
+// eye inside the circle sees it all around.
+void axis_bounds(double c, double depth, double radius, double& low, double& high) {
+  const double distance = std::sqrt(c * c + depth * depth);
+  if (distance <= radius) {
+    low = -kUnbounded;
+    high = kUnbounded;
+    return;
+  }
+  const double center = std::atan2(c, depth);
+  const double half = std::asin(radius / distance);
+  low = center - half <= -kRightAngle ? -kUnbounded : std::tan(center - half);
+  high = center + half >= kRightAngle ? kUnbounded : std::tan(center + half);
+}
+// [axis-bounds]
+
+}  // namespace
+
+// [sphere-tiles]
+TileRange sphere_tiles(const glm::vec3& view_center, float radius, const TileGrid& grid) {
+  const float depth = -view_center.z;  // the camera looks down -z
+  if (depth + radius < grid.near_plane) return {};  // wholly in front of the near plane
+  // A relative margin for float rounding: a tile is kept when in doubt, never dropped.
+  const double r = static_cast<double>(radius) * 1.0001 + 1e-6;
+  double low_x = 0.0;
+  double high_x = 0.0;
+  double low_y = 0.0;
+  double high_y = 0.0;
+  axis_bounds(view_center.x, depth, r, low_x, high_x);
+  axis_bounds(view_center.y, depth, r, low_y, high_y);
+  // Slope on the plane depth = 1, times the projection's scale: normalised device coordinates;
+  // then pixels, half a pixel wider on each side (a pixel is shaded at its centre).
+  const glm::dvec2 size(grid.image);
+  const glm::dvec2 scale(grid.scale_x, grid.scale_y);
+  const glm::dvec2 low = (glm::dvec2(low_x, low_y) * scale * 0.5 + 0.5) * size - 0.5;
+  const glm::dvec2 high = (glm::dvec2(high_x, high_y) * scale * 0.5 + 0.5) * size + 0.5;
+  if (high.x < 0.0 || high.y < 0.0 || low.x >= size.x || low.y >= size.y) return {};
+  const auto tile_of = [&](double pixel, int count, int if_nan) {
+    if (std::isnan(pixel)) return if_nan;  // only a broken bound gives NaN: keep a tile
+    const double limit = static_cast<double>(count) * grid.tile_size;
+    const double tile = std::floor(std::clamp(pixel, 0.0, limit) / grid.tile_size);
+    return std::min(static_cast<int>(tile), count - 1);
+  };
+  return {{tile_of(low.x, grid.count.x, 0), tile_of(low.y, grid.count.y, 0)},
+          {tile_of(high.x, grid.count.x, grid.count.x - 1),
+           tile_of(high.y, grid.count.y, grid.count.y - 1)}};
+}
+// [sphere-tiles]
+
+}  // namespace lesson
