@@ -15,11 +15,16 @@ std140 layout of the GLSL struct, so the picture cannot show a layout the code d
     std140_light     the std140 layout of chapter 09's Light as a byte map
     std140_hlsl_order  the same for the exercise starter's HLSL order (after the exercise: it
                      answers the exercise's question)
+    sphere_bounds    one axis of a light's range sphere projected to the screen: the two
+                     tangents from the eye and where they cross the plane depth = 1 (chapter 10)
+    light_cost       frame time against light count per method and layout, read from the
+                     bench's CSV (book/benchmarks/bench.csv, chapter 10)
 
 Run it alone to write every diagram to a folder: diagrams.py [--source-root DIR] OUT_DIR
 """
 
 import argparse
+import csv
 import math
 import re
 from pathlib import Path
@@ -483,9 +488,119 @@ def std140_hlsl_order(root):
     return svg.render()
 
 
+
+# --- chapter 10: a sphere's screen bounds, and what light lists cost -----------------------------
+
+# book/10_light_culling.md's example: a light at x = 1.4, depth 2.5 with range 1.1, seen by a
+# camera whose projection scale is 1 / tan(25 degrees) (fov_y 50).
+BOUNDS_CENTER, BOUNDS_DEPTH, BOUNDS_RADIUS = 1.4, 2.5, 1.1
+
+
+def tangent_slopes(c, depth, r):
+    """tile_bounds.cpp's axis_bounds: the slopes x / depth of the two tangents from the eye."""
+    distance = math.hypot(c, depth)
+    center, half = math.atan2(c, depth), math.asin(r / distance)
+    return math.tan(center - half), math.tan(center + half)
+
+
+def sphere_bounds(_root):
+    c, depth, r = BOUNDS_CENTER, BOUNDS_DEPTH, BOUNDS_RADIUS
+    low, high = tangent_slopes(c, depth, r)
+    svg = Svg(640, 400)
+    scale = 80  # pixels per unit
+    ex, ey = 140, 365  # the eye; depth grows upwards, x to the right
+
+    def at(x, z):
+        return ex + x * scale, ey - z * scale
+
+    svg.line(*at(-1, 0), *at(5, 0), GRID, 1)
+    svg.line(*at(-1, 1), *at(5, 1), MUTED, 1.5, "6 4")
+    svg.text(*at(-0.95, 1.08), "depth = 1", 13, MUTED, "start")
+    cx, cy = at(c, depth)
+    svg.add(f'<circle cx="{cx:.1f}" cy="{cy:.1f}" r="{r * scale:.1f}" fill="#f3e3c0" '
+            f'stroke="{COLORS["L"]}" stroke-width="2"/>')
+    svg.add(f'<circle cx="{cx:.1f}" cy="{cy:.1f}" r="3" fill="{COLORS["L"]}"/>')
+    svg.text(cx + 8, cy - 6, f"light ({c:g}, {depth:g}), r = {r:g}", 13, COLORS["L"], "start")
+    for slope, label in ((low, "low"), (high, "high")):
+        svg.line(*at(0, 0), *at(slope * 3.7, 3.7), COLORS["N"], 1.8)
+        x, y = at(slope, 1)
+        svg.add(f'<circle cx="{x:.1f}" cy="{y:.1f}" r="4" fill="{COLORS["N"]}"/>')
+        svg.text(x + 6, y + 18, f"{label} {slope:.3f}", 13, COLORS["N"], "start")
+    svg.add(f'<circle cx="{ex}" cy="{ey}" r="5" fill="{INK}"/>')
+    svg.text(ex, ey + 24, "eye", 13, INK)
+    naive_low, naive_high = (c - r) / depth, (c + r) / depth
+    svg.text(20, 28, f"tangent slopes {low:.3f} .. {high:.3f}; the centre's slope ± r / depth "
+             f"would give {naive_low:.3f} .. {naive_high:.3f}", 14, INK, "start")
+    svg.text(20, 50, "(too narrow: the sphere reaches further sideways than its centre's depth "
+             "suggests)", 13, MUTED, "start")
+    return svg.render()
+
+
+LIGHT_COST_METHODS = (("naive", "#6b6f76"), ("per_object", "#c0392b"), ("tiled", "#1f5fa8"),
+                      ("clustered", "#2e8540"), ("oracle", "#c77700"))
+
+
+def read_bench(root):
+    path = root / "book" / "benchmarks" / "bench.csv"
+    with open(path, encoding="utf-8") as file:
+        return list(csv.DictReader(file))
+
+
+def light_cost(root):
+    rows = [r for r in read_bench(root) if r["suite"].startswith("many_lights_")]
+    layouts = sorted({r["suite"] for r in rows})
+    if not rows:
+        raise ValueError("book/benchmarks/bench.csv has no many_lights_ rows: rerun the bench")
+    panel_w, panel_h, left, top = 270, 250, 70, 60
+    svg = Svg(left + len(layouts) * (panel_w + 40) + 150, top + panel_h + 80)
+    times = [float(r["median_ms"]) for r in rows]
+    counts = sorted({int(r["lights"]) for r in rows})
+    lo, hi = math.floor(math.log10(min(times))), math.ceil(math.log10(max(times)))
+    c_lo, c_hi = math.log2(counts[0]), math.log2(counts[-1])
+    for p, layout in enumerate(layouts):
+        x0 = left + p * (panel_w + 40)
+        y0 = top + panel_h
+
+        def at(n, ms, x0=x0, y0=y0):
+            u = (math.log2(n) - c_lo) / max(c_hi - c_lo, 1e-9)
+            v = (math.log10(ms) - lo) / max(hi - lo, 1e-9)
+            return x0 + u * panel_w, y0 - v * panel_h
+
+        for k in range(lo, hi + 1):
+            y = at(counts[0], 10 ** k)[1]
+            svg.line(x0, y, x0 + panel_w, y, GRID, 1)
+            svg.text(x0 - 6, y + 4, f"{10 ** k:g}", 12, MUTED, "end")
+        for n in counts:
+            x = at(n, 10 ** lo)[0]
+            svg.line(x, y0, x, y0 - panel_h, GRID, 1)
+            svg.text(x, y0 + 18, str(n), 12, MUTED)
+        svg.line(x0, y0, x0 + panel_w, y0, INK, 1.5)
+        svg.line(x0, y0, x0, y0 - panel_h, INK, 1.5)
+        svg.text(x0 + panel_w / 2, top - 14, layout.replace("many_lights_", "layout "), 14, INK)
+        svg.text(x0 + panel_w / 2, y0 + 40, "lights in the scene", 13, INK)
+        for method, color in LIGHT_COST_METHODS:
+            points = sorted((int(r["lights"]), float(r["median_ms"])) for r in rows
+                            if r["suite"] == layout and r["variant"] == method)
+            if points:
+                svg.polyline([at(n, ms) for n, ms in points], color, 2)
+                for n, ms in points:
+                    x, y = at(n, ms)
+                    svg.add(f'<circle cx="{x:.1f}" cy="{y:.1f}" r="3" fill="{color}"/>')
+    svg.text(18, top + panel_h / 2, "ms", 13, INK)
+    legend_x = left + len(layouts) * (panel_w + 40)
+    for i, (method, color) in enumerate(LIGHT_COST_METHODS):
+        svg.line(legend_x, top + 10 + 22 * i, legend_x + 24, top + 10 + 22 * i, color, 3)
+        svg.text(legend_x + 30, top + 15 + 22 * i, method, 13, INK, "start")
+    machine = rows[0]["gl_renderer"]
+    svg.text(left, svg.height - 12, f"median frame time at {rows[0]['width']}x{rows[0]['height']}"
+             f" (log scales), {machine}, from book/benchmarks/bench.csv", 12, MUTED, "start")
+    return svg.render()
+
+
 DIAGRAMS = {"vectors": vectors, "half_angle": half_angle, "normal_scale": normal_scale,
             "attenuation": attenuation, "spot_cone": spot_cone, "std140_light": std140_light,
-            "std140_hlsl_order": std140_hlsl_order}
+            "std140_hlsl_order": std140_hlsl_order, "sphere_bounds": sphere_bounds,
+            "light_cost": light_cost}
 
 
 def main():

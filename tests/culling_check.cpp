@@ -51,6 +51,26 @@ nlohmann::json generated_view() {
   return view;
 }
 
+// One large plane under 4096 short-range lights: more than any uniform block holds; every pixel
+// of the naive render loops over all of them.
+nlohmann::json generated_4096_view() {
+  nlohmann::json view = {{"camera", {{"position", {0, 6, 9}}, {"target", {0, 0, -1}}}},
+                         {"ambient", {0.02, 0.02, 0.02}}};
+  view["objects"].push_back({{"mesh", "plane"}, {"scale", 12}});
+  for (int i = 0; i < 4096; ++i) {
+    const double u = std::fmod(i * 0.618034, 1.0);
+    const double v = std::fmod(i * 0.754878 + 0.1, 1.0);
+    nlohmann::json light = {{"type", i % 3 == 0 ? "spot" : "point"},
+                            {"position", {(u - 0.5) * 24, 0.2, (v - 0.5) * 24}},
+                            {"range", 0.3 + 0.2 * std::fmod(i * 0.37, 1.0)},
+                            {"color", {u, 0.6, v}},
+                            {"intensity", 1.5}};
+    if (i % 3 == 0) light["direction"] = {std::cos(i * 0.9) * 0.5, -1.0, std::sin(i * 0.9) * 0.5};
+    view["lights"].push_back(light);
+  }
+  return view;
+}
+
 Image render_with(Pipeline& driver, nlohmann::json view, const std::string& method,
                   const fs::path& name) {
   view["options"]["method"] = method;
@@ -87,6 +107,7 @@ int main(int argc, char** argv) {
     fs::create_directories(out);
     std::vector<std::pair<std::string, nlohmann::json>> views;
     views.emplace_back("generated_many_lights", generated_view());
+    views.emplace_back("generated_4096_lights", generated_4096_view());
     for (int i = 3; i < argc; ++i) {
       std::ifstream file(argv[i]);
       views.emplace_back(fs::path(argv[i]).stem().string(), nlohmann::json::parse(file));

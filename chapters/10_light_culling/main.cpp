@@ -41,9 +41,9 @@ class LightCulling final : public shadelab::Lesson {
  public:
   void declare(shadelab::OptionSet& options) override {
     lesson::declare_attenuation_options(options);  // chapter 07's, unchanged
-    options.add_choice("method", {"tiled", "clustered", "per_object", "naive"},
+    options.add_choice("method", {"clustered", "tiled", "per_object", "naive"},
                        "which lights a pixel loops over: those whose range covers its screen "
-                       "tile, its tile and depth slice, its object, or all of them (the same "
+                       "tile and depth slice, its tile, its object, or all of them (the same "
                        "image every way)");
     options.add_number("tile_size", 16, 4, 256, "tiled and clustered: tile side in pixels");
     options.add_number("slices", 16, 2, 64, "clustered: depth slices between near and far");
@@ -171,7 +171,7 @@ class LightCulling final : public shadelab::Lesson {
   std::map<lesson::ListMethod, std::pair<ListKey, lesson::LightLists>> cache_;
   std::map<int, const shadelab::ShaderProgram*> programs_;
   double note_ = 0.0;
-  lesson::ListMethod noted_method_ = lesson::ListMethod::tiled;
+  lesson::ListMethod noted_method_ = lesson::ListMethod::clustered;
 };
 
 }  // namespace

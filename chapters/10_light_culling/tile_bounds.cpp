@@ -5,6 +5,9 @@
 #include <limits>
 #include <numbers>
 
+#include <glm/common.hpp>
+#include <glm/vector_relational.hpp>
+
 namespace lesson {
 
 TileGrid make_tile_grid(glm::ivec2 image, int tile_size, const glm::mat4& projection,
@@ -65,16 +68,17 @@ TileRange sphere_tiles(const glm::vec3& view_center, float radius, const TileGri
   const glm::dvec2 scale(grid.scale_x, grid.scale_y);
   const glm::dvec2 low = (glm::dvec2(low_x, low_y) * scale * 0.5 + 0.5) * size - 0.5;
   const glm::dvec2 high = (glm::dvec2(high_x, high_y) * scale * 0.5 + 0.5) * size + 0.5;
+  // A NaN (only a broken bound gives one) would make the int conversion undefined; it leaves
+  // the light out, so that the mistake shows in the image.
+  if (glm::any(glm::isnan(low)) || glm::any(glm::isnan(high))) return {};
   if (high.x < 0.0 || high.y < 0.0 || low.x >= size.x || low.y >= size.y) return {};
-  const auto tile_of = [&](double pixel, int count, int if_nan) {
-    if (std::isnan(pixel)) return if_nan;  // only a broken bound gives NaN: keep a tile
+  const auto tile_of = [&](double pixel, int count) {
     const double limit = static_cast<double>(count) * grid.tile_size;
     const double tile = std::floor(std::clamp(pixel, 0.0, limit) / grid.tile_size);
     return std::min(static_cast<int>(tile), count - 1);
   };
-  return {{tile_of(low.x, grid.count.x, 0), tile_of(low.y, grid.count.y, 0)},
-          {tile_of(high.x, grid.count.x, grid.count.x - 1),
-           tile_of(high.y, grid.count.y, grid.count.y - 1)}};
+  return {{tile_of(low.x, grid.count.x), tile_of(low.y, grid.count.y)},
+          {tile_of(high.x, grid.count.x), tile_of(high.y, grid.count.y)}};
 }
 // [sphere-tiles]
 
