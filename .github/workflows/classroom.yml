@@ -111,6 +111,14 @@ jobs:
           command: upstream/grader/classroom/grade upstream submission 09
           timeout: 10
           max-score: 10
+      - name: Chapter 10_light_culling
+        id: ch10
+        uses: classroom-resources/autograding-command-grader@v1
+        with:
+          test-name: 10_light_culling
+          command: upstream/grader/classroom/grade upstream submission 10
+          timeout: 10
+          max-score: 10
       - name: Autograding Reporter
         uses: classroom-resources/autograding-grading-reporter@v1
         env:
@@ -123,5 +131,6 @@ jobs:
           CH07_RESULTS: "${{ steps.ch07.outputs.result }}"
           CH08_RESULTS: "${{ steps.ch08.outputs.result }}"
           CH09_RESULTS: "${{ steps.ch09.outputs.result }}"
+          CH10_RESULTS: "${{ steps.ch10.outputs.result }}"
         with:
-          runners: ch01,ch02,ch03,ch04,ch05,ch06,ch07,ch08,ch09
+          runners: ch01,ch02,ch03,ch04,ch05,ch06,ch07,ch08,ch09,ch10
