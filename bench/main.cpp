@@ -57,7 +57,7 @@ Result measure(shadelab::Pipeline& driver, const json& view, const std::string& 
   const fs::path file = config.out / "views" / (name + ".json");
   fs::create_directories(file.parent_path());
   std::ofstream(file) << view.dump(2);
-  driver.setup(shadelab::load_view(file, driver.options()));
+  driver.setup(shadelab::load_view(file, driver.schema()));
   const shadelab::RenderTarget target(width, height);
   Result result;
   result.chapter = reference_chapter;
@@ -67,9 +67,9 @@ Result measure(shadelab::Pipeline& driver, const json& view, const std::string& 
   const shadelab::Image image = target.read();
   const shadelab::ChapterInfo& chapter = shadelab::registered_chapter(reference_chapter);
   const auto model = shadelab::reference::chapter_model(reference_chapter, chapter.directory,
-                                                        driver.options());
+                                                        driver.schema());
   const auto reference = shadelab::reference::render_reference(
-      shadelab::load_view(file, model.options), model, width, height);
+      shadelab::load_view(file, model.schema), model, width, height);
   // Approximate options (per-vertex, flat, mat3(model)) are what is being measured here.
   const auto metrics = shadelab::reference::compare_to_reference(image, reference, {true});
   result.max_8bit = metrics.max_8bit;
@@ -83,7 +83,7 @@ json one_sphere(int segments, const json& options, const json& scale = 1.0) {
           {"ambient", {0.05, 0.05, 0.05}},
           {"objects",
            {{{"mesh", "sphere"}, {"segments", segments}, {"scale", scale},
-             {"rotation", {0, 0, 30}}, {"color", {0.8, 0.6, 0.4}}, {"shininess", 32}}}},
+             {"rotation", {0, 0, 30}}, {"color", {0.8, 0.6, 0.4}}}}},
           {"lights",
            {{{"type", "point"}, {"position", {1.5, 1.5, 2.0}}, {"intensity", 1.2}},
             {{"type", "directional"}, {"direction", {-0.3, -0.5, -1}}, {"intensity", 0.4}}}},

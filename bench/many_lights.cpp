@@ -8,6 +8,7 @@
 
 #include "common/lighting/light_uniforms.hpp"
 #include "07_attenuation/attenuation.hpp"
+#include "08_point_and_spot_lights/spot.hpp"
 #include "09_light_structs/light_buffer.hpp"
 
 namespace bench {
@@ -51,6 +52,12 @@ class ManyLights final : public shadelab::Lesson {
 
   void declare(shadelab::OptionSet& options) override {
     lesson::declare_attenuation_options(options);  // the options chapter 09 reads
+  }
+  void declare_object(shadelab::OptionSet& parameters) override {
+    lesson::declare_attenuation_object(parameters);
+  }
+  void declare_light(shadelab::OptionSet& parameters) override {
+    lesson::declare_spot_light(parameters);
   }
 
   void setup(shadelab::ShaderLibrary& shaders, const shadelab::Scene& scene) override {

@@ -16,7 +16,7 @@ add_library(shadelab_common STATIC
   scene/transform.cpp scene/camera.cpp
   scene/options.cpp scene/view.cpp scene/scene.cpp scene/frame.hpp
   gpu/shader_source.cpp gpu/shader_program.cpp gpu/shader_library.cpp gpu/gpu_mesh.cpp
-  gpu/draw_objects.cpp
+  gpu/draw_objects.cpp gpu/parameter_uniforms.cpp
   app/chapter_description.cpp app/command_line.cpp app/control_panel.cpp
   app/solution_compare.cpp app/app.cpp
   app/lesson_registry.cpp app/pipeline.cpp

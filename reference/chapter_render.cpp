@@ -33,7 +33,7 @@ ChapterModel ask_chapter(const std::filesystem::path& exe) {
   }
   ChapterDescription chapter =
       parse_chapter_description(result.output, exe.string() + " --describe");
-  return chapter_model(chapter.name, chapter.directory, std::move(chapter.options));
+  return chapter_model(chapter.name, chapter.directory, std::move(chapter.schema));
 }
 
 }  // namespace shadelab::reference

@@ -36,10 +36,16 @@ Vec3 to_double(const glm::vec3& v) {
   return Vec3(v);
 }
 
+// A number parameter of a light or object, as the chapter declared it, or `fallback` when the
+// chapter has no such parameter or the view left an optional one out.
+double parameter(const Options& parameters, const char* name, double fallback) {
+  return parameters.has(name) ? static_cast<double>(parameters.number(name)) : fallback;
+}
+
 }  // namespace
 
 ChapterModel chapter_model(const std::string& name, const std::filesystem::path& directory,
-                           OptionSet options) {
+                           ViewSchema schema) {
   const std::filesystem::path file = directory / "chapter.json";
   std::ifstream in(file);
   if (!in) throw Error("reference: cannot read " + file.string() + " (chapter " + name + ")");
@@ -66,7 +72,7 @@ ChapterModel chapter_model(const std::string& name, const std::filesystem::path&
   model.name = name;
   model.equations = kByName.at(equations->get<std::string>());
   model.flat_normals = reference.value("normals", std::string("smooth")) == "flat";
-  model.options = std::move(options);
+  model.schema = std::move(schema);
   return model;
 }
 
@@ -122,19 +128,22 @@ Vec3 shade(const LightingModel& model, const SurfacePoint& point, const Vec3& ca
       const Vec3 offset = to_double(l.position) - point.position;
       const double d = glm::length(offset);
       to_light = direction_of(offset);
-      if (l.range && !model.classic_only) {
+      if (l.parameters.has("range") && !model.classic_only) {
         // Range-based attenuation: saturate(1 - d^2/r^2)^2; range 0 reaches
         // nothing (the limit r -> 0 at every d > 0).
-        const double r = static_cast<double>(*l.range);
+        const double r = parameter(l.parameters, "range", 0.0);
         const double f = r > 0.0 ? saturate(1.0 - (d / r) * (d / r)) : 0.0;
         factor = f * f;
       } else {
         // Classic (OpenGL fixed-function) attenuation: 1 / (1 + a d + b d^2).
-        factor = 1.0 / (1.0 + static_cast<double>(l.linear) * d + static_cast<double>(l.quadratic) * d * d);
+        const double linear = parameter(l.parameters, "linear", 0.0);
+        const double quadratic = parameter(l.parameters, "quadratic", 0.0);
+        factor = 1.0 / (1.0 + linear * d + quadratic * d * d);
       }
       if (l.type == LightType::spot && model.equations == Equations::spot) {
         // OpenGL's spot exponent: (saturate(-L . spotDirection))^falloff.
-        factor *= power(glm::dot(-to_light, to_double(l.direction)), static_cast<double>(l.spot_falloff));
+        const double falloff = parameter(l.parameters, "spot_falloff", 0.0);
+        factor *= power(glm::dot(-to_light, to_double(l.direction)), falloff);
       }
     }
     // Lambert 1760: saturate(N . L) C I_L.

@@ -28,20 +28,20 @@ enum class Equations {
   spot,         // 08, 09: every light, attenuated, spots with their cone
 };
 
-// What the reference needs to know about a chapter, from the chapter itself: the options its
-// lesson declares (to read its view files) and the equations and normals its chapter.json
+// What the reference needs to know about a chapter, from the chapter itself: what its lesson
+// declares (options and parameters, to read its view files) and the equations and normals its chapter.json
 // declares. Never inferred from the chapter's number.
 struct ChapterModel {
   std::string name;
   Equations equations = Equations::spot;
   bool flat_normals = false;  // "normals": "flat": one normal per face by definition (chapter 01)
-  OptionSet options;
+  ViewSchema schema;
 };
 
 // Reads DIRECTORY/chapter.json's "reference" section for the chapter NAME whose lesson declared
-// `options`. Throws Error naming the file when the equations are missing or unknown.
+// `schema`. Throws Error naming the file when the equations are missing or unknown.
 ChapterModel chapter_model(const std::string& name, const std::filesystem::path& directory,
-                           OptionSet options);
+                           ViewSchema schema);
 
 struct LightingModel {
   Equations equations = Equations::spot;
@@ -66,7 +66,8 @@ struct SurfacePoint {
   Vec3 position;  // world space
   Vec3 normal;    // world space, unit length
   Vec3 color;     // the object's colour
-  double shininess = 32.0;
+  double shininess = 32.0;  // chapter 06's parameter, where the chapter declares it
+  const Options* parameters = nullptr;  // the object's parameters, as its chapter declared them
 };
 
 // The colour at `point` seen from `camera`: ambient + the sum over lights of (diffuse +

@@ -136,7 +136,10 @@ ReferenceImage render_reference(const View& view, const ChapterModel& chapter, i
       point.position = eye + hit.t * direction;
       point.normal = glm::normalize(hit_object->normal_matrix * hit.normal);
       point.color = Vec3(hit_object->spec->color);
-      point.shininess = static_cast<double>(hit_object->spec->shininess);
+      point.parameters = &hit_object->spec->parameters;
+      if (point.parameters->has("shininess")) {
+        point.shininess = static_cast<double>(point.parameters->number("shininess"));
+      }
       out.color[i] = shade(model, point, eye, Vec3(view.ambient), view.lights);
       out.coverage[i] = Coverage::surface;
       const Shape shape = hit_object->shape.shape;

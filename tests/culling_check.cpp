@@ -53,7 +53,7 @@ nlohmann::json generated_view() {
 Image render_with(Pipeline& driver, nlohmann::json view, const std::string& culling,
                   const fs::path& name) {
   view["options"]["culling"] = culling;
-  driver.setup(parse_view(view.dump(), name, driver.options()));
+  driver.setup(parse_view(view.dump(), name, driver.schema()));
   const RenderTarget target(kSize, kSize);
   driver.render(target);
   return target.read();

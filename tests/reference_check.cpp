@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
       throw UsageError("--size: expected WxH, got " + size);
     }
     const reference::ChapterModel chapter = reference::ask_chapter(exe);
-    const View view = load_view(view_path, chapter.options);
+    const View view = load_view(view_path, chapter.schema);
     const Image render = reference::render_with_chapter(exe, view_path, width, height, render_out);
     const reference::ReferenceImage ref = reference::render_reference(view, chapter, width, height);
     const reference::ErrorMetrics metrics =

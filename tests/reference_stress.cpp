@@ -37,7 +37,7 @@ reference::ErrorMetrics run_case(const Case& c) {
   const Image render =
       reference::render_with_chapter(c.exe, view, size, size, dir / (std::string(c.name) + ".pfm"));
   const reference::ChapterModel chapter = reference::ask_chapter(c.exe);
-  const View parsed = load_view(view, chapter.options);
+  const View parsed = load_view(view, chapter.schema);
   const auto ref = reference::render_reference(parsed, chapter, size, size);
   auto metrics = reference::compare_to_reference(render, ref);
   std::printf("stress %-28s %s\n", c.name, metrics.summary().c_str());
@@ -57,13 +57,21 @@ std::string num(double x) {
 }
 
 // A sphere and a plane under one light of each type, everything scaled by `s` about `centre`.
+// Without `positioned`, the directional light alone (for a chapter whose lights have no range).
 std::string scene(double s, double cx, const std::string& object_scale, const std::string& extra,
-                  double shininess = 32, double falloff = 8) {
+                  double shininess = 32, double falloff = 8, bool positioned = true) {
   auto v = [&](double x, double y, double z) {
     char t[128];
     std::snprintf(t, sizeof t, "[%.17g, %.17g, %.17g]", cx + x * s, y * s, z * s);
     return std::string(t);
   };
+  const std::string directional =
+      "{\"type\": \"directional\", \"direction\": [0.3, -1, -0.4], \"intensity\": 0.5}";
+  const std::string positioned_lights =
+      ", {\"type\": \"point\", \"position\": " + v(1, 1.5, 1) +
+      ", \"range\": " + num(std::min(1e7, 6 * s)) + "}, {\"type\": \"spot\", \"position\": " +
+      v(-1, 2, 1) + ", \"direction\": [0.3, -1, -0.3], \"spot_falloff\": " +
+      std::to_string(falloff) + ", \"quadratic\": " + num(std::min(1e6, 0.2 / (s * s))) + "}";
   return "{\"camera\": {\"position\": " + v(0, 1.5, 4) + ", \"target\": " + v(0, 0, 0) +
          ", \"near\": " + num(std::max(1e-6, 0.1 * s)) +
          ", \"far\": " + num(std::min(1e7, 100 * s)) +
@@ -71,13 +79,7 @@ std::string scene(double s, double cx, const std::string& object_scale, const st
          v(0, 0, 0) + ", \"scale\": " + object_scale +
          ", \"shininess\": " + std::to_string(shininess) +
          "}, {\"mesh\": \"plane\", \"position\": " + v(0, -1, 0) + ", \"scale\": " + num(2 * s) +
-         "}], \"lights\": [" +
-         "{\"type\": \"directional\", \"direction\": [0.3, -1, -0.4], \"intensity\": 0.5}, " +
-         "{\"type\": \"point\", \"position\": " + v(1, 1.5, 1) +
-         ", \"range\": " + num(std::min(1e7, 6 * s)) +
-         "}, {\"type\": \"spot\", \"position\": " + v(-1, 2, 1) +
-         ", \"direction\": [0.3, -1, -0.3], \"spot_falloff\": " + std::to_string(falloff) +
-         ", \"quadratic\": " + num(std::min(1e6, 0.2 / (s * s))) + "}" + extra + "]}";
+         "}], \"lights\": [" + directional + (positioned ? positioned_lights : "") + extra + "]}";
 }
 
 }  // namespace
@@ -120,17 +122,17 @@ TEST_SUITE("stress") {
   TEST_CASE("L = -V, zero intensities and colours") {
     const std::string behind =
         ", {\"type\": \"directional\", \"direction\": [0, 0.35, 0.94], \"intensity\": 1}";
-    check({"l_minus_v_phong", SHADELAB_CH06, scene(1, 0, "1", behind), 8});
+    check({"l_minus_v_phong", SHADELAB_CH06, scene(1, 0, "1", behind, 32, 8, false), 8});
     const std::string dark =
         ", {\"type\": \"spot\", \"position\": [0, 2, 0], \"intensity\": 0, "
         "\"color\": [0, 0, 0]}";
     check({"zero_light", SHADELAB_CH08, scene(1, 0, "1", dark), 8});
   }
   TEST_CASE("non-finite and out-of-range input is refused with the key named") {
-    const OptionSet options = reference::ask_chapter(SHADELAB_CH08).options;
+    const ViewSchema schema = reference::ask_chapter(SHADELAB_CH08).schema;
     const auto refused = [&](const std::string& json, const std::string& key) {
       try {
-        (void)parse_view(json, "stress.json", options);
+        (void)parse_view(json, "stress.json", schema);
       } catch (const Error& error) {
         const std::string what = error.what();
         INFO(what);

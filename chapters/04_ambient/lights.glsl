@@ -1,7 +1,7 @@
 // The scene's lights as plain uniforms, one struct per light; common/lighting/light_uniforms.cpp
-// fills them from the view. The programs of chapters 04-08 include this file before the lighting
-// files, which read Light, u_lights and u_light_count from whatever declared them first (chapter
-// 09's programs include its uniform buffer, light_block.glsl, instead).
+// fills them from the view. A program includes this file before the lighting files, which read
+// Light, u_lights and u_light_count from whatever declared them first (a uniform buffer can
+// declare them instead).
 #include "light_type.h"
 
 #ifndef MAX_LIGHTS
@@ -15,16 +15,13 @@ struct Light {
   float intensity;
   vec3 direction;      // unit length, the way the light travels (directional and spot)
   vec3 position;       // point and spot
-  bool has_range;      // the view gave a range: range-based attenuation is possible
-  float range;         // where range-based attenuation reaches zero
-  float linear;        // classic attenuation 1 / (1 + linear d + quadratic d^2)
-  float quadratic;
-  float spot_falloff;  // exponent on the cosine to the spot's axis
+  // One field for each parameter the chapter's lesson declares for its lights (declare_light),
+  // in that order; the framework defines LIGHT_PARAMETERS from the declarations (an optional
+  // number NAME also gets a bool has_NAME). Here, with no parameters, it is empty.
+  LIGHT_PARAMETERS
 };
 
 uniform Light u_lights[MAX_LIGHTS];
 uniform int u_light_count;  // how many of u_lights are in use
 // [light-struct]
 
-// Whether the view gave the light a range (chapter 09 stores this differently).
-bool light_has_range(Light light) { return light.has_range; }

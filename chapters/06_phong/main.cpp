@@ -4,6 +4,7 @@
 // vector, which needs about 4x the exponent for the same highlight (see specular.glsl).
 #include <vector>
 
+#include "06_phong/material.hpp"
 #include "common/lighting/light_uniforms.hpp"
 #include "common/app/lesson.hpp"
 
@@ -17,6 +18,10 @@ class Phong final : public shadelab::Lesson {
     options.add_choice("blinn_exponent", {"matched", "same"},
                        "matched: Blinn-Phong uses 4 x shininess, a highlight like Phong's; "
                        "same: the object's shininess as is (a wider highlight)");
+  }
+
+  void declare_object(shadelab::OptionSet& parameters) override {
+    lesson::declare_shininess(parameters);
   }
 
   void setup(shadelab::ShaderLibrary& shaders, const shadelab::Scene& scene) override {

@@ -1,6 +1,10 @@
 #include "07_attenuation/attenuation.hpp"
 
+#include <string>
+#include <vector>
+
 #include "05_lambert/lambert.hpp"
+#include "06_phong/material.hpp"
 
 namespace lesson {
 
@@ -9,6 +13,22 @@ void declare_attenuation_options(shadelab::OptionSet& options) {
                      "range: lights with a range fade to 0 there; classic: 1/(1 + a d + b d^2) "
                      "for every light");
   options.add_choice("specular", {"phong", "blinn_phong"}, "the specular model of chapter 06");
+}
+
+void declare_attenuation_light(shadelab::OptionSet& light_parameters) {
+  // A directional light has no distance to attenuate over, so only these types take them.
+  const std::vector<std::string> positioned = {"point", "spot"};
+  light_parameters.add_optional_number(
+      "range", 0.0, 1e7, "where range-based attenuation reaches 0 (none: classic attenuation)");
+  light_parameters.only_for(positioned);
+  light_parameters.add_number("linear", 0.0, 0.0, 1e6, "classic attenuation's a in 1/(1 + a d + b d^2)");
+  light_parameters.only_for(positioned);
+  light_parameters.add_number("quadratic", 0.0, 0.0, 1e6, "classic attenuation's b in 1/(1 + a d + b d^2)");
+  light_parameters.only_for(positioned);
+}
+
+void declare_attenuation_object(shadelab::OptionSet& object_parameters) {
+  declare_shininess(object_parameters);
 }
 
 void set_attenuation_options(const shadelab::ShaderProgram& program,

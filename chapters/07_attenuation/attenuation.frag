@@ -1,7 +1,7 @@
 #version 330 core
 // Chapter 07: ambient + (diffuse + specular) * attenuation, summed over directional and point
 // lights (a spot light here is lit like a point light; its cone comes in chapter 08).
-#include "04_ambient/lights.glsl"
+#include "07_attenuation/lights_with_range.glsl"
 #include "attenuation.glsl"
 
 // Chapter 07's per-light factor: attenuation alone.

@@ -10,6 +10,11 @@ namespace lesson {
 // The options of every chapter that shades with attenuation.glsl: the curve, and chapter 06's
 // specular model. Chapters 08 and 09 declare and set them through these, so that they stay one.
 void declare_attenuation_options(shadelab::OptionSet& options);
+// The parameters of a positioned light that attenuation.glsl reads: "range" (optional: without
+// one a light attenuates the classic way), "linear" and "quadratic". Chapter 06's shininess
+// comes with declare_attenuation_object().
+void declare_attenuation_light(shadelab::OptionSet& light_parameters);
+void declare_attenuation_object(shadelab::OptionSet& object_parameters);
 // Sets u_attenuation_mode, u_specular_model and u_blinn_exponent_scale on `program` (in use).
 void set_attenuation_options(const shadelab::ShaderProgram& program,
                              const shadelab::Options& options);

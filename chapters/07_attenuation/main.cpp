@@ -18,6 +18,12 @@ class Attenuation final : public shadelab::Lesson {
   void declare(shadelab::OptionSet& options) override {
     lesson::declare_attenuation_options(options);
   }
+  void declare_object(shadelab::OptionSet& parameters) override {
+    lesson::declare_attenuation_object(parameters);
+  }
+  void declare_light(shadelab::OptionSet& parameters) override {
+    lesson::declare_attenuation_light(parameters);
+  }
 
   void setup(shadelab::ShaderLibrary& shaders, const shadelab::Scene& scene) override {
     program_ =
@@ -37,13 +43,15 @@ class Attenuation final : public shadelab::Lesson {
         scene.view.lights.begin(), scene.view.lights.end(),
         [](const shadelab::LightSpec& l) { return l.type != shadelab::LightType::directional; });
     if (light == scene.view.lights.end()) return;
-    const float range = light->range.value_or(0.0F);
+    const shadelab::Options& parameters = light->parameters;  // declare_attenuation_light's
+    const float range = parameters.has("range") ? parameters.number("range") : 0.0F;
     const float span = range > 0.0F ? 2.0F * range : 10.0F;
     std::array<float, 64> classic{};
     std::array<float, 64> ranged{};
     for (std::size_t i = 0; i < classic.size(); ++i) {
       const float d = span * static_cast<float>(i) / static_cast<float>(classic.size() - 1);
-      classic[i] = lesson::classic_attenuation(d, light->linear, light->quadratic);
+      classic[i] = lesson::classic_attenuation(d, parameters.number("linear"),
+                                               parameters.number("quadratic"));
       ranged[i] = lesson::range_attenuation(d, range);
     }
     ImGui::Text("Attenuation of the first point/spot light, d = 0 .. %.1f", static_cast<double>(span));

@@ -4,6 +4,7 @@
 
 #include "common/lighting/light_uniforms.hpp"
 #include "07_attenuation/attenuation.hpp"
+#include "08_point_and_spot_lights/spot.hpp"
 #include "common/app/lesson.hpp"
 
 namespace {
@@ -12,6 +13,12 @@ class PointAndSpotLights final : public shadelab::Lesson {
  public:
   void declare(shadelab::OptionSet& options) override {
     lesson::declare_attenuation_options(options);  // chapter 07's, unchanged
+  }
+  void declare_object(shadelab::OptionSet& parameters) override {
+    lesson::declare_attenuation_object(parameters);
+  }
+  void declare_light(shadelab::OptionSet& parameters) override {
+    lesson::declare_spot_light(parameters);
   }
 
   void setup(shadelab::ShaderLibrary& shaders, const shadelab::Scene& scene) override {

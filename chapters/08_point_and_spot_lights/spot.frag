@@ -1,7 +1,7 @@
 #version 330 core
 // Chapter 08: every light type at once, summed: ambient + sum of (diffuse + specular) *
 // attenuation * spot cone. Only the included file differs from chapter 07's shader.
-#include "04_ambient/lights.glsl"
+#include "07_attenuation/lights_with_range.glsl"
 #include "spot.glsl"
 
 in vec3 v_normal;

@@ -3,7 +3,12 @@
 
 #include <glm/vec3.hpp>
 
+#include "common/scene/options.hpp"
+
 namespace lesson {
+
+// Chapter 07's light parameters and a spot's "spot_falloff", the exponent on its cone.
+void declare_spot_light(shadelab::OptionSet& light_parameters);
 
 // OpenGL's spot exponent: pow(saturate(dot(-L, spotDirection)), spotFalloff); L points from the
 // surface to the light, spot_direction is the way the spot shines.

@@ -13,13 +13,15 @@ Light pack_light(const shadelab::LightSpec& spec) {
   light.direction = spec.direction;
   light.type = static_cast<std::int32_t>(spec.type);
   light.position = spec.position;
-  // The view allows range 0 (a light that reaches nothing), so "none" needs its own value.
-  light.range = spec.range.value_or(-1.0F);
   light.color = spec.color;
   light.intensity = spec.intensity;
-  light.linear = spec.linear;
-  light.quadratic = spec.quadratic;
-  light.spot_falloff = spec.spot_falloff;
+  // Chapters 07 and 08's light parameters. The view allows range 0 (a light that reaches
+  // nothing), so "none" needs its own value.
+  const shadelab::Options& parameters = spec.parameters;
+  light.range = parameters.has("range") ? parameters.number("range") : -1.0F;
+  light.linear = parameters.number("linear");
+  light.quadratic = parameters.number("quadratic");
+  light.spot_falloff = parameters.number("spot_falloff");
   light.padding = 0.0F;
   return light;
 }

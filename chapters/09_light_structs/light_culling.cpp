@@ -34,16 +34,19 @@ bool light_reaches(const shadelab::LightSpec& light, const shadelab::BoundingSph
   const float margin = kMargin * (distance + bounds.radius) + 1e-6F;
   // Nearest point of the sphere to the light; 0 when the light is inside it.
   const float nearest = std::max(distance - bounds.radius - margin, 0.0F);
-  if (light.range && rule.range_attenuation && nearest >= *light.range) return false;
-  if (light.type == shadelab::LightType::spot && light.spot_falloff > 0.0F &&
+  const shadelab::Options& parameters = light.parameters;  // chapter 07's and 08's
+  const bool ranged = parameters.has("range") && rule.range_attenuation;
+  if (ranged && nearest >= parameters.number("range")) return false;
+  if (light.type == shadelab::LightType::spot && parameters.number("spot_falloff") > 0.0F &&
       glm::dot(offset, light.direction) < -(bounds.radius + margin)) {
     return false;  // the whole sphere is behind the spot
   }
-  if (rule.classic_epsilon > 0.0F && !(light.range && rule.range_attenuation)) {
+  if (rule.classic_epsilon > 0.0F && !ranged) {
     // Diffuse and specular are each at most the light's radiance times a colour <= 1.
     const float radiance = light.intensity * std::max({light.color.r, light.color.g, light.color.b});
     const float attenuation =
-        1.0F / (1.0F + light.linear * nearest + light.quadratic * nearest * nearest);
+        1.0F / (1.0F + parameters.number("linear") * nearest +
+                parameters.number("quadratic") * nearest * nearest);
     if (2.0F * radiance * attenuation < rule.classic_epsilon) return false;
   }
   return true;

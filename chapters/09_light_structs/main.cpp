@@ -17,6 +17,7 @@
 
 #include "common/lighting/light_uniforms.hpp"
 #include "07_attenuation/attenuation.hpp"
+#include "08_point_and_spot_lights/spot.hpp"
 #include "09_light_structs/light_buffer.hpp"
 #include "09_light_structs/light_culling.hpp"
 #include "common/app/lesson.hpp"
@@ -30,6 +31,13 @@ class LightStructs final : public shadelab::Lesson {
     options.add_choice("culling", {"on", "off"},
                        "on: each object is drawn with only the lights that reach it (the same "
                        "image, faster); off: every light for every pixel");
+  }
+
+  void declare_object(shadelab::OptionSet& parameters) override {
+    lesson::declare_attenuation_object(parameters);
+  }
+  void declare_light(shadelab::OptionSet& parameters) override {
+    lesson::declare_spot_light(parameters);  // chapter 08's, unchanged
   }
 
   void setup(shadelab::ShaderLibrary& shaders, const shadelab::Scene& scene) override {

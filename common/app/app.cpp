@@ -99,7 +99,7 @@ void run_window(Pipeline& pipeline, View view, const Settings& settings) {
     glViewport(0, 0, size.x, size.y);
 
     const PanelRequests requests =
-        draw_control_panel(pipeline.lesson(), pipeline.options(), scene, shaders.error(), backend);
+        draw_control_panel(pipeline.lesson(), pipeline.schema(), scene, shaders.error(), backend);
     if (compare) {
       ImGui::Begin("shadelab");  // appends to the panel
       compare->panel();
@@ -140,13 +140,13 @@ int run(std::unique_ptr<Lesson> lesson, const ChapterInfo& chapter, int argc, ch
 
   Pipeline pipeline(std::move(lesson), chapter);
   if (settings.describe) {
-    std::cout << describe_chapter({chapter.name, chapter.directory, pipeline.options()}) << "\n";
+    std::cout << describe_chapter({chapter.name, chapter.directory, pipeline.schema()}) << "\n";
     return kExitSuccess;
   }
   const fs::path view_file = settings.view.empty()
                                  ? fs::path(chapter.directory) / "views" / "default.json"
                                  : settings.view;
-  View view = load_view(view_file, pipeline.options());
+  View view = load_view(view_file, pipeline.schema());
   shader_override(settings, chapter);  // a missing exercise folder fails before any context
 
   if (!settings.render.empty()) {

@@ -5,34 +5,78 @@
 #include "common/core/error.hpp"
 
 namespace shadelab {
+namespace {
 
 using nlohmann::json;
 
-std::string describe_chapter(const ChapterDescription& chapter) {
-  json options = json::array();
-  for (const OptionSpec& spec : chapter.options.specs()) {
-    json option = {{"name", spec.name}, {"help", spec.help}};
+json to_json(const OptionSet& set) {
+  json specs = json::array();
+  for (const OptionSpec& spec : set.specs()) {
+    json item = {{"name", spec.name}, {"help", spec.help}};
     switch (spec.kind) {
       case OptionSpec::Kind::choice:
-        option["kind"] = "choice";
-        option["choices"] = spec.choices;
+        item["kind"] = "choice";
+        item["choices"] = spec.choices;
         break;
       case OptionSpec::Kind::flag:
-        option["kind"] = "flag";
-        option["default"] = std::get<bool>(spec.fallback);
+        item["kind"] = "flag";
+        item["default"] = std::get<bool>(spec.fallback);
         break;
       case OptionSpec::Kind::number:
-        option["kind"] = "number";
-        option["default"] = std::get<double>(spec.fallback);
-        option["minimum"] = spec.minimum;
-        option["maximum"] = spec.maximum;
+        item["kind"] = spec.optional ? "optional_number" : "number";
+        item["default"] = std::get<double>(spec.fallback);
+        item["minimum"] = spec.minimum;
+        item["maximum"] = spec.maximum;
         break;
+      case OptionSpec::Kind::color: {
+        const auto color = std::get<glm::vec3>(spec.fallback);
+        item["kind"] = "color";
+        item["default"] = {color.r, color.g, color.b};
+        break;
+      }
     }
-    options.push_back(std::move(option));
+    if (!spec.only_for.empty()) item["only_for"] = spec.only_for;
+    specs.push_back(std::move(item));
   }
+  return specs;
+}
+
+OptionSet from_json(const json& specs) {
+  OptionSet set;
+  for (const json& item : specs) {
+    const auto name = item.at("name").get<std::string>();
+    const auto help = item.at("help").get<std::string>();
+    const auto kind = item.at("kind").get<std::string>();
+    if (kind == "choice") {
+      set.add_choice(name, item.at("choices").get<std::vector<std::string>>(), help);
+    } else if (kind == "flag") {
+      set.add_flag(name, item.at("default").get<bool>(), help);
+    } else if (kind == "number") {
+      set.add_number(name, item.at("default").get<double>(), item.at("minimum").get<double>(),
+                     item.at("maximum").get<double>(), help);
+    } else if (kind == "optional_number") {
+      set.add_optional_number(name, item.at("minimum").get<double>(),
+                              item.at("maximum").get<double>(), help);
+    } else if (kind == "color") {
+      const auto c = item.at("default").get<std::vector<float>>();
+      if (c.size() != 3) throw Error("'" + name + "': a colour's default has 3 components");
+      set.add_color(name, {c[0], c[1], c[2]}, help);
+    } else {
+      throw Error("'" + name + "' has an unknown kind '" + kind + "'");
+    }
+    if (item.contains("only_for")) set.only_for(item["only_for"].get<std::vector<std::string>>());
+  }
+  return set;
+}
+
+}  // namespace
+
+std::string describe_chapter(const ChapterDescription& chapter) {
   return json{{"chapter", chapter.name},
               {"directory", chapter.directory.string()},
-              {"options", options}}
+              {"options", to_json(chapter.schema.options)},
+              {"object_parameters", to_json(chapter.schema.object)},
+              {"light_parameters", to_json(chapter.schema.light)}}
       .dump(1);
 }
 
@@ -42,23 +86,9 @@ ChapterDescription parse_chapter_description(const std::string& text, const std:
     ChapterDescription chapter;
     chapter.name = root.at("chapter").get<std::string>();
     chapter.directory = root.at("directory").get<std::string>();
-    for (const json& option : root.at("options")) {
-      const auto name = option.at("name").get<std::string>();
-      const auto help = option.at("help").get<std::string>();
-      const auto kind = option.at("kind").get<std::string>();
-      if (kind == "choice") {
-        chapter.options.add_choice(name, option.at("choices").get<std::vector<std::string>>(),
-                                   help);
-      } else if (kind == "flag") {
-        chapter.options.add_flag(name, option.at("default").get<bool>(), help);
-      } else if (kind == "number") {
-        chapter.options.add_number(name, option.at("default").get<double>(),
-                                   option.at("minimum").get<double>(),
-                                   option.at("maximum").get<double>(), help);
-      } else {
-        throw Error("option '" + name + "' has an unknown kind '" + kind + "'");
-      }
-    }
+    chapter.schema.options = from_json(root.at("options"));
+    chapter.schema.object = from_json(root.at("object_parameters"));
+    chapter.schema.light = from_json(root.at("light_parameters"));
     return chapter;
   } catch (const json::exception& error) {
     throw Error(source + ": not a chapter description (" + error.what() + ")");

@@ -1,6 +1,6 @@
-// What a chapter executable says about itself with --describe: its name, its folder and the
-// options its lesson declares, as JSON. Programs that read view files for a chapter without
-// linking it (the reference renderer) ask the chapter instead of keeping a copy of its options.
+// What a chapter executable says about itself with --describe: its name, its folder and what its
+// lesson declares (options, object and light parameters), as JSON. Programs that read view files for a chapter without
+// linking it (the reference renderer) ask the chapter instead of keeping a copy of its declarations.
 #pragma once
 
 #include <filesystem>
@@ -13,7 +13,7 @@ namespace shadelab {
 struct ChapterDescription {
   std::string name;                 // "08_point_and_spot_lights"
   std::filesystem::path directory;  // the chapter's folder, with its chapter.json
-  OptionSet options;                // as the lesson's declare() made them
+  ViewSchema schema;                // as the lesson's declare*() made it
 };
 
 std::string describe_chapter(const ChapterDescription& chapter);

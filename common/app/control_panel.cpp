@@ -4,6 +4,8 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <imgui.h>
 
+#include <algorithm>
+#include <string>
 #include <vector>
 
 namespace shadelab {
@@ -16,11 +18,20 @@ bool option_widget(const char* label, const OptionSpec& spec, OptionValue& value
       return ImGui::Checkbox(label, &std::get<bool>(value));
     case OptionSpec::Kind::number: {
       auto number = static_cast<float>(std::get<double>(value));
-      const bool changed = ImGui::SliderFloat(label, &number, static_cast<float>(spec.minimum),
-                                              static_cast<float>(spec.maximum));
-      if (changed) value = static_cast<double>(number);
+      // A range over many orders of magnitude (a shininess up to 1e5) needs a logarithmic slider
+      // and a practical end; typing a value (ctrl+click) still reaches the declared maximum.
+      const bool wide = spec.maximum > 1000.0 && spec.minimum >= 0.0;
+      const float top = static_cast<float>(wide ? std::min(spec.maximum, 1024.0) : spec.maximum);
+      const bool changed =
+          ImGui::SliderFloat(label, &number, static_cast<float>(spec.minimum), top, "%.3g",
+                             wide ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None);
+      if (changed) {
+        value = std::clamp(static_cast<double>(number), spec.minimum, spec.maximum);
+      }
       return changed;
     }
+    case OptionSpec::Kind::color:
+      return ImGui::ColorEdit3(label, glm::value_ptr(std::get<glm::vec3>(value)));
     case OptionSpec::Kind::choice: {
       auto& text = std::get<std::string>(value);
       bool changed = false;
@@ -37,6 +48,35 @@ bool option_widget(const char* label, const OptionSpec& spec, OptionValue& value
     }
   }
   return false;
+}
+
+// The widgets of one object's or light's parameters, as its chapter declared them; `kind` is the
+// light's type, for parameters only some types take. An optional number gets a checkbox.
+void parameter_widgets(Options& parameters, const std::string& kind = {}) {
+  const OptionSet* declared = parameters.declared();
+  if (declared == nullptr) return;
+  for (const OptionSpec& spec : declared->specs()) {
+    const auto& only = spec.only_for;
+    if (!only.empty() && std::find(only.begin(), only.end(), kind) == only.end()) continue;
+    if (spec.optional) {
+      bool given = parameters.has(spec.name);
+      if (ImGui::Checkbox(("##has " + spec.name).c_str(), &given)) {
+        if (given) {
+          (void)parameters[spec.name];
+        } else {
+          parameters.erase(spec.name);
+        }
+      }
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("give this light a %s", spec.name.c_str());
+      ImGui::SameLine();
+      if (!given) {
+        ImGui::TextDisabled("%s: none", spec.name.c_str());
+        continue;
+      }
+    }
+    option_widget(spec.name.c_str(), spec, parameters[spec.name]);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", spec.help.c_str());
+  }
 }
 
 void options_section(const OptionSet& declared, View& view) {
@@ -88,12 +128,8 @@ void lights_section(View& view) {
     }
     if (light.type != LightType::directional) {
       ImGui::DragFloat3("position", glm::value_ptr(light.position), 0.05F);
-      if (light.range) ImGui::SliderFloat("range", &*light.range, 0.0F, 50.0F);
     }
-    if (light.type == LightType::spot) {
-      ImGui::SliderFloat("spot falloff", &light.spot_falloff, 0.0F, 256.0F, "%.1f",
-                         ImGuiSliderFlags_Logarithmic);
-    }
+    parameter_widgets(light.parameters, kTypeNames[static_cast<int>(light.type)]);
     ImGui::PopID();
   }
 }
@@ -105,15 +141,14 @@ void objects_section(Scene& scene) {
     ImGui::PushID(static_cast<int>(i) + 1000);
     ImGui::Text("object %zu: %s", i, spec.mesh.c_str());
     ImGui::ColorEdit3("color", glm::value_ptr(spec.color));
-    ImGui::SliderFloat("shininess", &spec.shininess, 0.0F, 1024.0F, "%.1f",
-                       ImGuiSliderFlags_Logarithmic);
+    parameter_widgets(spec.parameters);
     ImGui::PopID();
   }
 }
 
 }  // namespace
 
-PanelRequests draw_control_panel(Lesson& lesson, const OptionSet& declared, Scene& scene,
+PanelRequests draw_control_panel(Lesson& lesson, const ViewSchema& schema, Scene& scene,
                                  const std::string& shader_error, const std::string& status) {
   PanelRequests requests;
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
@@ -125,7 +160,7 @@ PanelRequests draw_control_panel(Lesson& lesson, const OptionSet& declared, Scen
     ImGui::TextColored(ImVec4(1.0F, 0.4F, 0.4F, 1.0F), "Shader error (showing last good):");
     ImGui::TextWrapped("%s", shader_error.c_str());
   }
-  options_section(declared, scene.view);
+  options_section(schema.options, scene.view);
   lights_section(scene.view);
   objects_section(scene);
   lesson.panel(scene);

@@ -15,7 +15,7 @@ struct PanelRequests {
   bool save_view = false;  // what is on screen, as a view file (for new test cases)
 };
 
-PanelRequests draw_control_panel(Lesson& lesson, const OptionSet& declared, Scene& scene,
+PanelRequests draw_control_panel(Lesson& lesson, const ViewSchema& schema, Scene& scene,
                                  const std::string& shader_error, const std::string& status);
 
 }  // namespace shadelab

@@ -7,6 +7,7 @@
 #include <glm/vec2.hpp>
 
 #include <memory>
+#include <string>
 
 #include "common/scene/frame.hpp"
 #include "common/scene/options.hpp"
@@ -24,12 +25,21 @@ class Lesson {
 
   // The options this chapter teaches with (called before the view file is read).
   virtual void declare(OptionSet& /*options*/) {}
+  // The parameters each object (or light) of this chapter's views takes beyond the framework's
+  // mesh, transform and colour (or type, colour, intensity, direction and position): chapter
+  // 06's shininess, chapter 07's range. The draw loop sets an object's as uniforms u_NAME
+  // (common/gpu/draw_objects.hpp); light parameters go wherever the chapter sends its lights.
+  virtual void declare_object(OptionSet& /*parameters*/) {}
+  virtual void declare_light(OptionSet& /*parameters*/) {}
   // Builds programs and uploads meshes; called once, with a current GL context.
   virtual void setup(ShaderLibrary& shaders, const Scene& scene) = 0;
   // Draws every object into the bound framebuffer (already cleared, depth test on).
   virtual void draw(const Frame& frame) = 0;
   // Extra window controls beyond the framework's generic panel (Dear ImGui calls).
   virtual void panel(Scene& /*scene*/) {}
+  // A line about the last frame, for the window's panel beside the frame time ("3.2 lights per
+  // pixel"); empty for nothing to say.
+  [[nodiscard]] virtual std::string frame_note(const Frame& /*frame*/) const { return {}; }
 };
 
 // Who the chapter is; filled in from the definitions shadelab_add_chapter() gives each target.

@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "common/app/lesson_registry.hpp"
+#include "common/gpu/parameter_uniforms.hpp"
 #include "common/platform/gl.hpp"
 
 namespace shadelab {
@@ -10,8 +11,9 @@ namespace {
 
 // Clears `target` and lets the lesson draw the scene from `camera`; for a side-by-side view, once
 // per half (scissored), with the compared option set to each of its two values.
-void draw_frame(Lesson& lesson, const Scene& scene, const Camera& camera,
-                const RenderTarget& target) {
+// Returns the lesson's note on the frame (the right half's, for a split view).
+std::string draw_frame(Lesson& lesson, const Scene& scene, const Camera& camera,
+                       const RenderTarget& target) {
   const View& view = scene.view;
   target.bind();
   glDisable(GL_SCISSOR_TEST);
@@ -22,12 +24,15 @@ void draw_frame(Lesson& lesson, const Scene& scene, const Camera& camera,
   const float aspect = static_cast<float>(size.x) / static_cast<float>(size.y);
   const glm::mat4 view_matrix = camera.view();
   const glm::mat4 projection = camera.projection(aspect);
+  std::string note;
   auto draw = [&](const Options& options) {
-    lesson.draw(Frame{scene, options, view_matrix, projection, camera.position, size});
+    const Frame frame{scene, options, view_matrix, projection, camera.position, size};
+    lesson.draw(frame);
+    note = lesson.frame_note(frame);
   };
   if (!view.split) {
     draw(view.options);
-    return;
+    return note;
   }
   Options left = view.options;
   Options right = view.options;
@@ -40,6 +45,7 @@ void draw_frame(Lesson& lesson, const Scene& scene, const Camera& camera,
   glScissor(half, 0, size.x - half, size.y);
   draw(right);
   glDisable(GL_SCISSOR_TEST);
+  return note;
 }
 
 }  // namespace
@@ -49,13 +55,17 @@ Pipeline::Pipeline(const std::string& chapter)
 
 Pipeline::Pipeline(std::unique_ptr<Lesson> lesson, const ChapterInfo& chapter)
     : chapter_(chapter), lesson_(std::move(lesson)) {
-  lesson_->declare(declared_);
+  lesson_->declare(schema_.options);
+  lesson_->declare_object(schema_.object);
+  lesson_->declare_light(schema_.light);
 }
 
 void Pipeline::setup(View view, const std::filesystem::path& shader_dir) {
   scene_ = load_scene(std::move(view));
   shaders_ =
       std::make_unique<ShaderLibrary>(chapter_.directory, chapter_.chapters_directory, shader_dir);
+  // The fields the chapter's light parameters add to a GLSL light struct (04_ambient/lights.glsl).
+  shaders_->define("LIGHT_PARAMETERS " + glsl_fields(schema_.light));
   lesson_->setup(*shaders_, scene_);
 }
 
@@ -64,7 +74,7 @@ void Pipeline::render(const RenderTarget& target) const {
 }
 
 void Pipeline::render(const RenderTarget& target, const Camera& camera) const {
-  draw_frame(*lesson_, scene_, camera, target);
+  frame_note_ = draw_frame(*lesson_, scene_, camera, target);
 }
 
 }  // namespace shadelab

@@ -22,7 +22,8 @@ class Pipeline {
   // of `chapter`.
   Pipeline(std::unique_ptr<Lesson> lesson, const ChapterInfo& chapter);
 
-  [[nodiscard]] const OptionSet& options() const { return declared_; }
+  // What the lesson declared: its options and its objects' and lights' parameters.
+  [[nodiscard]] const ViewSchema& schema() const { return schema_; }
   [[nodiscard]] const ChapterInfo& chapter() const { return chapter_; }
   // Loads the scene (meshes, model matrices) and calls the lesson's setup() with a current
   // context. `shader_dir`, when not empty, replaces the chapter's shader files (an exercise's).
@@ -30,6 +31,8 @@ class Pipeline {
   // One frame from the view's camera, or from `camera` (the window's orbit).
   void render(const RenderTarget& target) const;
   void render(const RenderTarget& target, const Camera& camera) const;
+  // What the lesson said about the last frame rendered (Lesson::frame_note).
+  [[nodiscard]] const std::string& frame_note() const { return frame_note_; }
 
   [[nodiscard]] Lesson& lesson() { return *lesson_; }
   [[nodiscard]] Scene& scene() { return scene_; }
@@ -39,8 +42,9 @@ class Pipeline {
  private:
   ChapterInfo chapter_;
   std::unique_ptr<Lesson> lesson_;
-  OptionSet declared_;
+  ViewSchema schema_;
   Scene scene_;
+  mutable std::string frame_note_;  // set by render(), which is otherwise const
   std::unique_ptr<ShaderLibrary> shaders_;
 };
 

@@ -1,5 +1,7 @@
 #include "common/gpu/draw_objects.hpp"
 
+#include "common/gpu/parameter_uniforms.hpp"
+
 namespace shadelab {
 
 void draw_objects(const ShaderProgram& program, const Frame& frame,
@@ -7,17 +9,16 @@ void draw_objects(const ShaderProgram& program, const Frame& frame,
                   const std::function<void(std::size_t object)>& per_object) {
   program.use();
   program.set("u_view_projection", frame.projection * frame.view);
-  // The camera and the material are the view's, for the chapters whose shaders read them (the
-  // camera and the exponent only matter from chapter 06's specular on).
+  // The camera and the surface colour are the view's, for the chapters whose shaders read them
+  // (the camera only matters from chapter 06's specular on).
   const bool camera = program.declares("u_camera_position");
   const bool color = program.declares("u_surface_color");
-  const bool shininess = program.declares("u_shininess");
   if (camera) program.set("u_camera_position", frame.camera_position);
   for (std::size_t i = 0; i < meshes.size(); ++i) {
     const ObjectSpec& spec = frame.scene.view.objects[i];
     program.set("u_model", frame.scene.objects[i].model);
     if (color) program.set("u_surface_color", spec.color);
-    if (shininess) program.set("u_shininess", spec.shininess);
+    set_parameter_uniforms(program, spec.parameters, "u_");
     if (per_object) per_object(i);
     meshes[i].draw();
   }

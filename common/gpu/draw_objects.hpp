@@ -1,5 +1,5 @@
-// The draw loop most chapters share: for each object, its model matrix and material, then its
-// mesh. `per_object` sets whatever else the chapter's shader wants per object (a normal matrix,
+// The draw loop most chapters share: for each object, its model matrix, colour and the
+// parameters its chapter declared (Lesson::declare_object), then its mesh. `per_object` sets whatever else the chapter's shader wants per object (a normal matrix,
 // say) on the program, which is in use by then.
 #pragma once
 
@@ -14,8 +14,8 @@
 namespace shadelab {
 
 // Sets u_view_projection (and u_camera_position where the program declares it) once, then per
-// object u_model and, where declared, u_surface_color and u_shininess. `meshes[i]` belongs to
-// frame.scene.objects[i].
+// object u_model and, where declared, u_surface_color and u_NAME for each of the object's
+// parameters (chapter 06's u_shininess). `meshes[i]` belongs to frame.scene.objects[i].
 void draw_objects(const ShaderProgram& program, const Frame& frame,
                   const std::vector<GpuMesh>& meshes,
                   const std::function<void(std::size_t object)>& per_object = {});

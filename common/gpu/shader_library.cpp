@@ -101,7 +101,8 @@ std::vector<std::string> defines_from_environment() {
 
 void ShaderLibrary::build(Entry& entry) const {
   const IncludeRules rules = include_rules();
-  std::vector<std::string> defines = entry.spec.defines;
+  std::vector<std::string> defines = common_defines_;
+  defines.insert(defines.end(), entry.spec.defines.begin(), entry.spec.defines.end());
   static const std::vector<std::string> extra = defines_from_environment();
   defines.insert(defines.end(), extra.begin(), extra.end());
   const ShaderSource vertex = load_shader_source(rules, find(entry.spec.vertex), defines);

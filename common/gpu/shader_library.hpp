@@ -6,6 +6,7 @@
 #include <deque>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/gpu/shader_program.hpp"
@@ -27,6 +28,10 @@ class ShaderLibrary {
   // common/shaders, so an exercise's file replaces the chapter's wherever it is included.
   ShaderLibrary(std::filesystem::path chapter_dir, std::filesystem::path chapters_dir,
                 std::filesystem::path override_dir);
+
+  // A define every program of this library gets ("LIGHT_PARAMETERS float range;"), before the
+  // program's own; call it before the first program().
+  void define(std::string definition) { common_defines_.push_back(std::move(definition)); }
 
   // Returns the program, building it on first use; throws Error with the compiler's log. The
   // reference stays valid (and follows reloads) for the library's lifetime.
@@ -52,6 +57,7 @@ class ShaderLibrary {
   std::filesystem::path chapter_dir_;
   std::filesystem::path chapters_dir_;
   std::filesystem::path override_dir_;
+  std::vector<std::string> common_defines_;
   std::deque<Entry> entries_;  // a deque keeps references to programs stable as it grows
   std::string error_;
 };

@@ -5,6 +5,7 @@
 #include "02_smooth_normals/vertex_normals.hpp"
 #include "03_inverse_transpose/normal_matrix.hpp"
 #include "common/gpu/draw_objects.hpp"
+#include "common/gpu/parameter_uniforms.hpp"
 #include "common/core/error.hpp"
 
 namespace lesson {
@@ -25,11 +26,8 @@ void set_lights(const shadelab::ShaderProgram& program,
     program.set(at + "intensity", light.intensity);
     program.set(at + "direction", light.direction);
     program.set(at + "position", light.position);
-    program.set(at + "has_range", light.range.has_value() ? 1 : 0);
-    program.set(at + "range", light.range.value_or(0.0F));
-    program.set(at + "linear", light.linear);
-    program.set(at + "quadratic", light.quadratic);
-    program.set(at + "spot_falloff", light.spot_falloff);
+    // The chapter's own fields (LIGHT_PARAMETERS in lights.glsl): a range, a spot's falloff...
+    shadelab::set_parameter_uniforms(program, light.parameters, at);
   }
   // [set-lights]
 }

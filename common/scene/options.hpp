@@ -2,27 +2,39 @@
 // ...). A chapter declares them once; view files set them, the window shows them as controls, and
 // an option given two values in a view ("normals": ["flat", "smooth"]) renders the left half of
 // the image with the first and the right half with the second.
+//
+// The same declarations describe a chapter's per-object and per-light parameters (chapter 06's
+// shininess, chapter 07's range): a ViewSchema holds all three sets, and each object or light of
+// a view carries an Options of its own.
 #pragma once
 
+#include <glm/vec3.hpp>
+
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
 namespace shadelab {
 
-using OptionValue = std::variant<bool, double, std::string>;
+using OptionValue = std::variant<bool, double, std::string, glm::vec3>;
 
 struct OptionSpec {
-  enum class Kind { choice, flag, number };
+  enum class Kind { choice, flag, number, color };
   std::string name;
   std::string help;
   Kind kind = Kind::flag;
   std::vector<std::string> choices;  // Kind::choice: allowed values; the first is the default
-  double minimum = 0.0;              // Kind::number: allowed range
+  double minimum = 0.0;              // Kind::number: allowed range (Kind::color: 0 to 1)
   double maximum = 0.0;
-  OptionValue fallback;  // the value when a view does not set the option
+  OptionValue fallback;   // the value when a view does not set the option
+  bool optional = false;  // Kind::number only: no value unless the view gives one
+  // A light parameter that only some types of light take ("point", "spot"): a view that gives it
+  // to another type is told the key is unknown there. Empty: every object or light takes it.
+  std::vector<std::string> only_for;
 };
 
 class OptionSet {
@@ -32,6 +44,15 @@ class OptionSet {
   void add_flag(std::string name, bool fallback, std::string help);
   void add_number(std::string name, double fallback, double minimum, double maximum,
                   std::string help);
+  // A number that is absent unless a view gives it (a light's range: without one, a light
+  // attenuates the classic way). Options::has() tells.
+  void add_optional_number(std::string name, double minimum, double maximum, std::string help);
+  // An RGB colour, each component 0 to 1.
+  void add_color(std::string name, glm::vec3 fallback, std::string help);
+  // The last declaration applies only to these light types (see OptionSpec::only_for).
+  void only_for(std::vector<std::string> light_types) {
+    specs_.back().only_for = std::move(light_types);
+  }
 
   [[nodiscard]] const std::vector<OptionSpec>& specs() const { return specs_; }
   [[nodiscard]] const OptionSpec* find(const std::string& name) const;
@@ -41,24 +62,46 @@ class OptionSet {
 };
 
 // The value of every declared option for one render.
+// The value of every declared option for one render (or of one object's or light's parameters).
+// It keeps the declarations it was made from, so that a choice can also be read as its index.
 class Options {
  public:
   Options() = default;
-  explicit Options(const OptionSet& set);  // every option at its default
+  explicit Options(const OptionSet& set);  // every option at its default (optional ones absent)
 
   [[nodiscard]] const std::string& choice(const std::string& name) const;
+  [[nodiscard]] int choice_index(const std::string& name) const;  // position in the declaration
   [[nodiscard]] bool flag(const std::string& name) const;
   [[nodiscard]] float number(const std::string& name) const;
+  [[nodiscard]] glm::vec3 color(const std::string& name) const;
+  [[nodiscard]] bool has(const std::string& name) const { return values_.count(name) != 0; }
   [[nodiscard]] bool is(const std::string& name, const std::string& value) const {
     return choice(name) == value;
   }
+  // The declaration of `name` (nullptr when none), and all of them (nullptr for Options()).
+  [[nodiscard]] const OptionSpec* spec(const std::string& name) const;
+  [[nodiscard]] const OptionSet* declared() const { return declared_.get(); }
 
-  OptionValue& operator[](const std::string& name) { return values_.at(name); }
+  // A declared option's value, created for an optional one; throws Error for an undeclared name.
+  OptionValue& operator[](const std::string& name);
+  void erase(const std::string& name) { values_.erase(name); }  // an optional one, unset again
   [[nodiscard]] const std::map<std::string, OptionValue>& values() const { return values_; }
+
+  bool operator==(const Options& other) const { return values_ == other.values_; }
 
  private:
   [[nodiscard]] const OptionValue& value(const std::string& name) const;
   std::map<std::string, OptionValue> values_;
+  std::shared_ptr<const OptionSet> declared_;  // shared: views and their copies are many
+};
+
+// Everything a chapter's view files may say beyond what the framework defines: its options, and
+// the parameters its objects and its lights take (each declared with a range, a default and a
+// line of documentation, which the view parser, the window's panel and `describe` all use).
+struct ViewSchema {
+  OptionSet options;
+  OptionSet object;
+  OptionSet light;
 };
 
 // One option rendered with two values, left half and right half of the image.

@@ -3,6 +3,7 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -159,7 +160,50 @@ Camera read_camera(ObjectReader& reader) {
   return camera;
 }
 
-ObjectSpec read_object(ObjectReader& reader, const fs::path& file) {
+OptionValue read_option_value(const ObjectReader& reader, const OptionSpec& spec, const Json& value,
+                              const std::string& where) {
+  switch (spec.kind) {
+    case OptionSpec::Kind::flag:
+      if (!value.is_boolean())
+        reader.fail(where, "expected true or false, got " + type_name(value));
+      return value.get<bool>();
+    case OptionSpec::Kind::number:
+      return reader.check_number(value, where, spec.minimum, spec.maximum);
+    case OptionSpec::Kind::color:
+      return reader.check_vec3(value, where, 0.0, 1.0);
+    case OptionSpec::Kind::choice: {
+      std::string allowed;
+      for (const std::string& choice : spec.choices) allowed += " " + choice;
+      if (!value.is_string()) {
+        reader.fail(where, "expected one of:" + allowed + "; got " + type_name(value));
+      }
+      const auto text = value.get<std::string>();
+      if (std::find(spec.choices.begin(), spec.choices.end(), text) == spec.choices.end()) {
+        reader.fail(where, "expected one of:" + allowed + "; got \"" + text + "\"");
+      }
+      return text;
+    }
+  }
+  return {};
+}
+
+// The chapter's parameters of one object or light: each declared name the JSON object holds.
+// What is left over is reported by finish() with the declared names among the allowed keys.
+// `kind` is the light's type, for a parameter that only some types of light take.
+Options read_parameters(ObjectReader& reader, const OptionSet& declared,
+                        const std::string& kind = {}) {
+  Options parameters(declared);
+  for (const OptionSpec& spec : declared.specs()) {
+    const auto& only = spec.only_for;
+    if (!only.empty() && std::find(only.begin(), only.end(), kind) == only.end()) continue;
+    if (const Json* value = reader.get(spec.name); value != nullptr) {
+      parameters[spec.name] = read_option_value(reader, spec, *value, reader.key_path(spec.name));
+    }
+  }
+  return parameters;
+}
+
+ObjectSpec read_object(ObjectReader& reader, const fs::path& file, const OptionSet& declared) {
   ObjectSpec object;
   object.mesh = reader.string("mesh", object.mesh);
   if (!is_primitive(object.mesh)) {
@@ -197,13 +241,12 @@ ObjectSpec read_object(ObjectReader& reader, const fs::path& file) {
     }
   }
   object.color = reader.vec3("color", object.color, 0.0, 1.0);
-  object.shininess = static_cast<float>(
-      reader.number("shininess", static_cast<double>(object.shininess), 0.0, kMaxExponent));
+  object.parameters = read_parameters(reader, declared);
   reader.finish();
   return object;
 }
 
-LightSpec read_light(ObjectReader& reader) {
+LightSpec read_light(ObjectReader& reader, const OptionSet& declared) {
   LightSpec light;
   const std::string type = reader.string("type", "");
   if (type == "directional") {
@@ -224,43 +267,10 @@ LightSpec read_light(ObjectReader& reader) {
   if (light.type != LightType::point) light.direction = reader.direction("direction", {0, -1, 0});
   if (light.type != LightType::directional) {
     light.position = reader.vec3("position", light.position, -kMaxCoordinate, kMaxCoordinate);
-    if (reader.has("range")) {
-      light.range = static_cast<float>(reader.number("range", 0.0, 0.0, kMaxCoordinate));
-    }
-    light.linear = static_cast<float>(reader.number("linear", 0.0, 0.0, 1e6));
-    light.quadratic = static_cast<float>(reader.number("quadratic", 0.0, 0.0, 1e6));
   }
-  if (light.type == LightType::spot) {
-    light.spot_falloff = static_cast<float>(reader.number(
-        "spot_falloff", static_cast<double>(light.spot_falloff), 0.0, kMaxExponent));
-  }
+  light.parameters = read_parameters(reader, declared, type);
   reader.finish();
   return light;
-}
-
-OptionValue read_option_value(const ObjectReader& reader, const OptionSpec& spec, const Json& value,
-                              const std::string& where) {
-  switch (spec.kind) {
-    case OptionSpec::Kind::flag:
-      if (!value.is_boolean())
-        reader.fail(where, "expected true or false, got " + type_name(value));
-      return value.get<bool>();
-    case OptionSpec::Kind::number:
-      return reader.check_number(value, where, spec.minimum, spec.maximum);
-    case OptionSpec::Kind::choice: {
-      std::string allowed;
-      for (const std::string& choice : spec.choices) allowed += " " + choice;
-      if (!value.is_string()) {
-        reader.fail(where, "expected one of:" + allowed + "; got " + type_name(value));
-      }
-      const auto text = value.get<std::string>();
-      if (std::find(spec.choices.begin(), spec.choices.end(), text) == spec.choices.end()) {
-        reader.fail(where, "expected one of:" + allowed + "; got \"" + text + "\"");
-      }
-      return text;
-    }
-  }
-  return {};
 }
 
 void read_options(const Json& json, const fs::path& file, const OptionSet& set, View& view) {
@@ -289,7 +299,7 @@ void read_options(const Json& json, const fs::path& file, const OptionSet& set, 
 
 }  // namespace
 
-View parse_view(const std::string& text, const fs::path& file, const OptionSet& chapter_options) {
+View parse_view(const std::string& text, const fs::path& file, const ViewSchema& schema) {
   Json json;
   try {
     json = Json::parse(text);
@@ -310,7 +320,7 @@ View parse_view(const std::string& text, const fs::path& file, const OptionSet& 
 
   View view;
   view.file = file;
-  view.options = Options(chapter_options);
+  view.options = Options(schema.options);
   ObjectReader top(json, "", file);
   top.string("description", "");  // free text for people; not rendered
   if (const Json* camera = top.get("camera"); camera != nullptr) {
@@ -322,26 +332,26 @@ View parse_view(const std::string& text, const fs::path& file, const OptionSet& 
   const Json& objects = top.array("objects");
   for (std::size_t i = 0; i < objects.size(); ++i) {
     ObjectReader reader(objects[i], "objects[" + std::to_string(i) + "]", file);
-    view.objects.push_back(read_object(reader, file));
+    view.objects.push_back(read_object(reader, file, schema.object));
   }
   const Json& lights = top.array("lights");
   for (std::size_t i = 0; i < lights.size(); ++i) {
     ObjectReader reader(lights[i], "lights[" + std::to_string(i) + "]", file);
-    view.lights.push_back(read_light(reader));
+    view.lights.push_back(read_light(reader, schema.light));
   }
   if (const Json* options = top.get("options"); options != nullptr) {
-    read_options(*options, file, chapter_options, view);
+    read_options(*options, file, schema.options, view);
   }
   top.finish();
   return view;
 }
 
-View load_view(const fs::path& file, const OptionSet& chapter_options) {
+View load_view(const fs::path& file, const ViewSchema& schema) {
   std::ifstream in(file);
   if (!in) throw Error(file.string() + ": cannot open the view file");
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_view(text.str(), file, chapter_options);
+  return parse_view(text.str(), file, schema);
 }
 
 }  // namespace shadelab
@@ -352,7 +362,10 @@ namespace {
 nlohmann::json to_json(const glm::vec3& v) { return {v.x, v.y, v.z}; }
 
 nlohmann::json to_json(const OptionValue& value) {
-  return std::visit([](const auto& v) { return nlohmann::json(v); }, value);
+  if (const auto* color = std::get_if<glm::vec3>(&value)) return to_json(*color);
+  if (const auto* flag = std::get_if<bool>(&value)) return *flag;
+  if (const auto* number = std::get_if<double>(&value)) return *number;
+  return std::get<std::string>(value);
 }
 
 }  // namespace
@@ -372,8 +385,8 @@ std::string view_to_json(const View& view) {
                  {"position", to_json(object.transform.position)},
                  {"rotation", to_json(object.transform.rotation_degrees)},
                  {"scale", to_json(object.transform.scale)},
-                 {"color", to_json(object.color)},
-                 {"shininess", object.shininess}};
+                 {"color", to_json(object.color)}};
+    for (const auto& [name, value] : object.parameters.values()) item[name] = to_json(value);
     if (object.obj_path.empty() && object.mesh != "cube") item["segments"] = object.segments;
     json["objects"].push_back(item);
   }
@@ -386,11 +399,17 @@ std::string view_to_json(const View& view) {
     if (light.type != LightType::point) item["direction"] = to_json(light.direction);
     if (light.type != LightType::directional) {
       item["position"] = to_json(light.position);
-      if (light.range) item["range"] = *light.range;
-      item["linear"] = light.linear;
-      item["quadratic"] = light.quadratic;
     }
-    if (light.type == LightType::spot) item["spot_falloff"] = light.spot_falloff;
+    for (const auto& [name, value] : light.parameters.values()) {
+      // A parameter only some types take has its default on the others; the file leaves it out.
+      const OptionSpec* spec = light.parameters.spec(name);
+      const std::string type = kTypes[static_cast<int>(light.type)];
+      if (spec != nullptr && !spec->only_for.empty() &&
+          std::find(spec->only_for.begin(), spec->only_for.end(), type) == spec->only_for.end()) {
+        continue;
+      }
+      item[name] = to_json(value);
+    }
     json["lights"].push_back(item);
   }
   json["options"] = OrderedJson::object();

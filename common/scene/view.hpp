@@ -30,8 +30,8 @@ struct ObjectSpec {
   std::filesystem::path obj_path;  // resolved against the view's folder; empty for primitives
   int segments = 0;                // tessellation of a primitive (0: its default)
   Transform transform;
-  glm::vec3 color{0.8F};
-  float shininess = 32.0F;
+  glm::vec3 color{0.8F};  // the surface colour (albedo): every lit chapter has one
+  Options parameters;     // the chapter's own (ViewSchema::object): chapter 06's shininess, ...
 };
 
 struct LightSpec {
@@ -40,10 +40,7 @@ struct LightSpec {
   float intensity = 1.0F;
   glm::vec3 direction{0.0F, -1.0F, 0.0F};  // unit length: the way the light travels
   glm::vec3 position{0.0F};
-  std::optional<float> range;  // point and spot: where range-based attenuation reaches zero
-  float linear = 0.0F;         // classic attenuation 1 / (1 + linear d + quadratic d^2)
-  float quadratic = 0.0F;
-  float spot_falloff = 8.0F;  // spot: exponent on the cosine to the spot's axis
+  Options parameters;  // the chapter's own (ViewSchema::light): chapter 07's range, ...
 
   bool operator==(const LightSpec&) const = default;  // to tell when the window changed a light
 };
@@ -59,11 +56,12 @@ struct View {
   std::optional<Split> split;
 };
 
-// Reads and validates a view file against the chapter's options. Throws Error("file: key: ...").
-View load_view(const std::filesystem::path& file, const OptionSet& chapter_options);
+// Reads and validates a view file against what the chapter declares (its options and the
+// parameters of its objects and lights). Throws Error("file: key: ...").
+View load_view(const std::filesystem::path& file, const ViewSchema& schema);
 // The same from JSON text; `file` names the source in messages and anchors relative OBJ paths.
 View parse_view(const std::string& text, const std::filesystem::path& file,
-                const OptionSet& chapter_options);
+                const ViewSchema& schema);
 
 // The view as view-file JSON that parse_view() reads back to the same view (OBJ paths become
 // absolute). The window saves what is on screen with it, and renders the solution from it.

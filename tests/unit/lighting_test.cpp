@@ -21,6 +21,13 @@ bool near(const glm::vec3& a, const glm::vec3& b, float eps = 1e-5F) {
   return glm::length(a - b) <= eps;
 }
 
+// A light's parameters as chapter 08 (and so 09) declares them, at their defaults.
+shadelab::Options spot_parameters() {
+  shadelab::OptionSet declared;
+  lesson::declare_spot_light(declared);
+  return shadelab::Options(declared);
+}
+
 }  // namespace
 
 TEST_SUITE("04_ambient") {
@@ -140,10 +147,11 @@ TEST_SUITE("09_light_structs") {
     spec.intensity = 2.0F;
     spec.direction = {0.0F, 0.0F, -1.0F};
     spec.position = {1.0F, 2.0F, 3.0F};
-    spec.range = 4.0F;
-    spec.linear = 0.5F;
-    spec.quadratic = 0.25F;
-    spec.spot_falloff = 16.0F;
+    spec.parameters = spot_parameters();
+    spec.parameters["range"] = 4.0;
+    spec.parameters["linear"] = 0.5;
+    spec.parameters["quadratic"] = 0.25;
+    spec.parameters["spot_falloff"] = 16.0;
     const lesson::Light light = lesson::pack_light(spec);
     CHECK(light.type == LIGHT_TYPE_SPOT);
     CHECK(near(light.color, spec.color));
@@ -159,12 +167,14 @@ TEST_SUITE("09_light_structs") {
   TEST_CASE("no range packs as a negative range; range 0 stays 0 (a light that reaches nothing)") {
     shadelab::LightSpec spec;
     spec.type = shadelab::LightType::point;
+    spec.parameters = spot_parameters();
     CHECK(lesson::pack_light(spec).range < 0.0F);
-    spec.range = 0.0F;
+    spec.parameters["range"] = 0.0;
     CHECK(lesson::pack_light(spec).range == 0.0F);
   }
   TEST_CASE("the block holds the count and the lights in order, the rest zero") {
     std::vector<shadelab::LightSpec> lights(3);
+    for (shadelab::LightSpec& light : lights) light.parameters = spot_parameters();
     lights[1].type = shadelab::LightType::point;
     lights[2].type = shadelab::LightType::spot;
     const lesson::LightBlock block = lesson::pack_lights(lights);
@@ -175,10 +185,12 @@ TEST_SUITE("09_light_structs") {
     CHECK(block.lights[3].intensity == 0.0F);
   }
   TEST_CASE("more lights than the buffer holds is an error, not a silent cut") {
-    const std::vector<shadelab::LightSpec> lights(lesson::kMaxBufferLights + 1);
+    shadelab::LightSpec light;
+    light.parameters = spot_parameters();
+    const std::vector<shadelab::LightSpec> lights(lesson::kMaxBufferLights + 1, light);
     CHECK_THROWS_WITH(static_cast<void>(lesson::pack_lights(lights)),
                       doctest::Contains("at most 64 lights"));
-    CHECK_NOTHROW(static_cast<void>(
-        lesson::pack_lights(std::vector<shadelab::LightSpec>(lesson::kMaxBufferLights))));
+    CHECK_NOTHROW(static_cast<void>(lesson::pack_lights(
+        std::vector<shadelab::LightSpec>(lesson::kMaxBufferLights, light))));
   }
 }

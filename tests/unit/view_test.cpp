@@ -7,17 +7,27 @@
 
 #include "common/core/error.hpp"
 
-using shadelab::OptionSet;
 using shadelab::parse_view;
+using shadelab::ViewSchema;
 
 namespace {
 
-OptionSet chapter_options() {
-  OptionSet options;
-  options.add_choice("normals", {"smooth", "flat"}, "");
-  options.add_flag("wireframe", false, "");
-  options.add_number("exponent", 4.0, 1.0, 16.0, "");
-  return options;
+// What a chapter could declare: options, and parameters for its objects and lights.
+ViewSchema chapter_options() {
+  ViewSchema schema;
+  schema.options.add_choice("normals", {"smooth", "flat"}, "");
+  schema.options.add_flag("wireframe", false, "");
+  schema.options.add_number("exponent", 4.0, 1.0, 16.0, "");
+  schema.object.add_number("shininess", 32.0, 0.0, 1e5, "");
+  schema.object.add_color("emission", glm::vec3(0.0F), "");
+  schema.object.add_choice("albedo_map", {"none", "checker"}, "");
+  schema.light.add_optional_number("range", 0.0, 1e7, "");
+  schema.light.only_for({"point", "spot"});
+  schema.light.add_number("linear", 0.0, 0.0, 1e6, "");
+  schema.light.only_for({"point", "spot"});
+  schema.light.add_number("spot_falloff", 8.0, 0.0, 1e5, "");
+  schema.light.only_for({"spot"});
+  return schema;
 }
 
 std::string error_of(const std::string& json) {
@@ -55,10 +65,11 @@ TEST_SUITE("framework") {
     CHECK(view.camera.position == glm::vec3(1, 2, 3));
     CHECK(view.camera.up == glm::vec3(0, 1, 0));  // directions are normalised
     CHECK(view.objects.at(0).transform.scale == glm::vec3(1, 2, 3));
-    CHECK(view.objects.at(0).shininess == 64.0F);
+    CHECK(view.objects.at(0).parameters.number("shininess") == 64.0F);
     CHECK(view.lights.at(0).type == shadelab::LightType::spot);
     CHECK(view.lights.at(0).direction == glm::vec3(0, 0, -1));
-    CHECK(view.lights.at(0).range == 10.0F);
+    CHECK(view.lights.at(0).parameters.number("range") == 10.0F);
+    CHECK(view.lights.at(0).parameters.number("spot_falloff") == 20.0F);
     CHECK(view.options.flag("wireframe"));
     CHECK(view.options.number("exponent") == 8.0F);
   }
@@ -82,8 +93,8 @@ TEST_SUITE("framework") {
 
   TEST_CASE("mistakes are reported with the file and the key") {
     CHECK(error_of(R"({"objects": [{"mesh": "sphere", "colour": [1, 0, 0]}]})") ==
-          "test.json: objects[0].colour: unknown key (allowed here: color, mesh, position, "
-          "rotation, scale, segments, shininess)");
+          "test.json: objects[0].colour: unknown key (allowed here: albedo_map, color, emission, "
+          "mesh, position, rotation, scale, segments, shininess)");
     CHECK(error_of(R"({"camera": {"fov_y": "wide"}})") ==
           "test.json: camera.fov_y: expected a number, got a string");
     CHECK(error_of(R"({"ambient": [0.1, 0.2]})") ==
@@ -120,6 +131,31 @@ TEST_SUITE("framework") {
           "description, lights, objects, options)");
   }
 
+  TEST_CASE("a chapter's parameters are read with their declarations, and only where they apply") {
+    const shadelab::View view = parse_view(R"({
+      "objects": [{"emission": [1, 0.5, 0], "albedo_map": "checker"}, {}],
+      "lights": [{"type": "point"}, {"type": "spot", "direction": [0, -1, 0], "range": 0}]
+    })",
+                                           "t.json", chapter_options());
+    const shadelab::Options& first = view.objects.at(0).parameters;
+    CHECK(first.color("emission") == glm::vec3(1.0F, 0.5F, 0.0F));
+    CHECK(first.choice_index("albedo_map") == 1);
+    CHECK(view.objects.at(1).parameters.number("shininess") == 32.0F);  // the default
+    CHECK_FALSE(view.lights.at(0).parameters.has("range"));  // optional: absent unless given
+    CHECK(view.lights.at(1).parameters.has("range"));
+    CHECK(view.lights.at(1).parameters.number("range") == 0.0F);
+    CHECK(error_of(R"({"lights": [{"type": "directional", "range": 3}]})")
+              .find("lights[0].range: unknown key") != std::string::npos);
+    CHECK(error_of(R"({"lights": [{"type": "point", "spot_falloff": 3}]})")
+              .find("lights[0].spot_falloff: unknown key") != std::string::npos);
+    CHECK(error_of(R"({"objects": [{"emission": [0, 2, 0]}]})") ==
+          "test.json: objects[0].emission[1]: must be between 0 and 1, got 2");
+    CHECK(error_of(R"({"objects": [{"albedo_map": "bricks"}]})") ==
+          "test.json: objects[0].albedo_map: expected one of: none checker; got \"bricks\"");
+    CHECK(error_of(R"({"objects": [{"roughness": 0.5}]})")
+              .find("objects[0].roughness: unknown key") != std::string::npos);
+  }
+
   TEST_CASE("invalid JSON is reported with line and column") {
     const std::string error = error_of("{\n  \"objects\": [,]\n}");
     CHECK(error.rfind("test.json:2:", 0) == 0);
@@ -149,8 +185,9 @@ TEST_SUITE("framework") {
                                              chapter_options());
     CHECK(shadelab::view_to_json(second) == shadelab::view_to_json(first));
     CHECK(second.objects.at(0).segments == 12);
-    CHECK(second.lights.at(0).range == 10.0F);
-    CHECK_FALSE(second.lights.at(1).range.has_value());
+    CHECK(second.lights.at(0).parameters.number("range") == 10.0F);
+    CHECK_FALSE(second.lights.at(1).parameters.has("range"));
+    CHECK(second.objects.at(1).parameters.number("shininess") == 64.0F);
     REQUIRE(second.split.has_value());
     CHECK(std::get<std::string>(second.split->left) == "flat");
   }

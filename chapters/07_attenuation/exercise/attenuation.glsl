@@ -1,7 +1,10 @@
 // Exercise 07: write range_attenuation(). classic_attenuation() shows the other curve.
-// Chapter 07: how much of a light arrives at a point. Chapters 08-09 include this file.
-// The program declares the lights first (04_ambient/lights.glsl, or chapter 09's block).
+// Chapter 07: how much of a light arrives at a point.
+// The program declares the lights first (lights_with_range.glsl, or a uniform buffer), with
+// light_has_range(), which says whether a light has a range however the lights store it.
 #include "06_phong/specular.glsl"
+
+bool light_has_range(Light light);
 
 #define ATTENUATION_RANGE 0
 #define ATTENUATION_CLASSIC 1

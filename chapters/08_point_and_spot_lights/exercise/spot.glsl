@@ -1,7 +1,7 @@
 // Exercise 08: write spot_amount(). The rest of this file is complete.
 // Chapter 08: the spot cone, multiplied into chapter 07's per-light factor. Chapter 09 includes
 // this file for spot_amount().
-// The program declares the lights first (04_ambient/lights.glsl, or chapter 09's block).
+// The program declares the lights first (07_attenuation/lights_with_range.glsl, or a block).
 #include "07_attenuation/attenuation.glsl"
 
 // TODO(exercise 08): how much of a spot light's cone reaches this point.
