@@ -62,7 +62,7 @@ Result measure(shadelab::Pipeline& driver, const json& view, const std::string& 
   const fs::path file = config.out / "views" / (name + ".json");
   fs::create_directories(file.parent_path());
   std::ofstream(file) << view.dump(2);
-  driver.setup(shadelab::load_view(file, driver.options()));
+  driver.setup(shadelab::load_view(file, driver.schema()));
   const shadelab::RenderTarget target(width, height);
   Result result;
   result.chapter = reference_chapter;
@@ -73,9 +73,9 @@ Result measure(shadelab::Pipeline& driver, const json& view, const std::string& 
   const shadelab::Image image = target.read();
   const shadelab::ChapterInfo& chapter = shadelab::registered_chapter(reference_chapter);
   const auto model = shadelab::reference::chapter_model(reference_chapter, chapter.directory,
-                                                        driver.options());
+                                                        driver.schema());
   const auto reference = shadelab::reference::render_reference(
-      shadelab::load_view(file, model.options), model, width, height);
+      shadelab::load_view(file, model.schema), model, width, height);
   // Approximate options (per-vertex, flat, mat3(model)) are what is being measured here.
   const auto metrics = shadelab::reference::compare_to_reference(image, reference, {true});
   result.max_8bit = metrics.max_8bit;
@@ -89,7 +89,7 @@ json one_sphere(int segments, const json& options, const json& scale = 1.0) {
           {"ambient", {0.05, 0.05, 0.05}},
           {"objects",
            {{{"mesh", "sphere"}, {"segments", segments}, {"scale", scale},
-             {"rotation", {0, 0, 30}}, {"color", {0.8, 0.6, 0.4}}, {"shininess", 32}}}},
+             {"rotation", {0, 0, 30}}, {"color", {0.8, 0.6, 0.4}}}}},
           {"lights",
            {{{"type", "point"}, {"position", {1.5, 1.5, 2.0}}, {"intensity", 1.2}},
             {{"type", "directional"}, {"direction", {-0.3, -0.5, -1}}, {"intensity", 0.4}}}},
@@ -114,10 +114,10 @@ Task chapter_task(const std::string& suite, const std::string& chapter, const st
 
 // The chapter's view with one method, parsed as chapter 10 reads it.
 shadelab::View method_view(const json& view, const std::string& method, const fs::path& file,
-                           const shadelab::OptionSet& options) {
+                           const shadelab::ViewSchema& schema) {
   json copy = view;
   if (!method.empty()) copy["options"]["method"] = method;
-  return shadelab::parse_view(copy.dump(), file, options);
+  return shadelab::parse_view(copy.dump(), file, schema);
 }
 
 void copy_metrics(Result& r, const shadelab::reference::ErrorMetrics& metrics) {
@@ -160,9 +160,9 @@ Task many_lights_task(Layout layout, int lights, const Config& config) {
             std::ofstream(file) << view.dump(2);
             const int size = config.many_size;
             const auto model = shadelab::reference::chapter_model(chapter_name, chapter.directory,
-                                                                  shadelab::Pipeline(chapter_name).options());
+                                                                  shadelab::Pipeline(chapter_name).schema());
             // The oracle's hit points: the reference without lights (its shading is not needed).
-            shadelab::View unlit = shadelab::load_view(file, model.options);
+            shadelab::View unlit = shadelab::load_view(file, model.schema);
             unlit.lights.clear();
             const auto hits = shadelab::reference::render_reference(unlit, model, size, size);
 
@@ -174,7 +174,7 @@ Task many_lights_task(Layout layout, int lights, const Config& config) {
                                     ? std::make_unique<shadelab::Pipeline>(make_oracle_lesson(hits), chapter)
                                     : std::make_unique<shadelab::Pipeline>(chapter_name));
               drivers.back()->setup(method_view(view, method == "oracle" ? "" : method, file,
-                                                drivers.back()->options()));
+                                                drivers.back()->schema()));
             }
             std::vector<std::unique_ptr<shadelab::RenderTarget>> targets;
             std::vector<std::function<void()>> frames;
@@ -187,7 +187,7 @@ Task many_lights_task(Layout layout, int lights, const Config& config) {
             const double load_after = load_average();
             std::optional<shadelab::reference::ReferenceImage> reference;
             if (lights <= config.reference_max_lights) {
-              reference = shadelab::reference::render_reference(shadelab::load_view(file, model.options),
+              reference = shadelab::reference::render_reference(shadelab::load_view(file, model.schema),
                                                                 model, size, size);
             }
             const shadelab::Image naive = targets[0]->read();

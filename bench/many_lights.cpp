@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "07_attenuation/attenuation.hpp"
+#include "08_point_and_spot_lights/spot.hpp"
 #include "10_light_culling/light_lists.hpp"
 #include "10_light_culling/tile_bounds.hpp"
 #include "common/lighting/light_uniforms.hpp"
@@ -106,6 +107,12 @@ class ListedLights : public shadelab::Lesson {
  public:
   void declare(shadelab::OptionSet& options) override {
     lesson::declare_attenuation_options(options);  // the options chapter 10's shader reads
+  }
+  void declare_object(shadelab::OptionSet& parameters) override {
+    lesson::declare_attenuation_object(parameters);
+  }
+  void declare_light(shadelab::OptionSet& parameters) override {
+    lesson::declare_spot_light(parameters);
   }
 
   void setup(shadelab::ShaderLibrary& shaders, const shadelab::Scene& scene) override {

@@ -76,7 +76,7 @@ Image render_with(Pipeline& driver, nlohmann::json view, const std::string& meth
   view["options"]["method"] = method;
   view["options"]["output"] = "shaded";
   view["options"]["tile_size"] = 8;
-  driver.setup(parse_view(view.dump(), name, driver.options()));
+  driver.setup(parse_view(view.dump(), name, driver.schema()));
   const RenderTarget target(kSize, kSize);
   driver.render(target);
   return target.read();

@@ -7,6 +7,7 @@
 
 #include "common/lighting/light_uniforms.hpp"
 #include "07_attenuation/attenuation.hpp"
+#include "08_point_and_spot_lights/spot.hpp"
 #include "09_light_structs/light_buffer.hpp"
 #include "common/app/lesson.hpp"
 
@@ -16,6 +17,13 @@ class LightStructs final : public shadelab::Lesson {
  public:
   void declare(shadelab::OptionSet& options) override {
     lesson::declare_attenuation_options(options);  // chapter 07's, unchanged
+  }
+
+  void declare_object(shadelab::OptionSet& parameters) override {
+    lesson::declare_attenuation_object(parameters);
+  }
+  void declare_light(shadelab::OptionSet& parameters) override {
+    lesson::declare_spot_light(parameters);  // chapter 08's, unchanged
   }
 
   void setup(shadelab::ShaderLibrary& shaders, const shadelab::Scene& scene) override {

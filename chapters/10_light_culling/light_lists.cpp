@@ -66,7 +66,7 @@ struct CellRange {
 };
 
 bool has_cut_off(const shadelab::LightSpec& light, const CullRule& rule) {
-  return light.type != shadelab::LightType::directional && light.range.has_value() &&
+  return light.type != shadelab::LightType::directional && light.parameters.has("range") &&
          rule.range_attenuation;
 }
 
@@ -84,7 +84,7 @@ LightLists grid_lists(const std::vector<shadelab::LightSpec>& lights, const glm:
     range.last_slice = slices.count - 1;
     if (!has_cut_off(lights[i], rule)) continue;  // reaches every pixel
     const glm::vec3 center = glm::vec3(view * glm::vec4(lights[i].position, 1.0F));
-    const float radius = *lights[i].range;
+    const float radius = lights[i].parameters.number("range");  // chapter 07's parameter
     range.tiles = sphere_tiles(center, radius, grid);
     // The sphere's depths, widened by a relative margin for the GPU's float depth and log.
     const float depth = -center.z;

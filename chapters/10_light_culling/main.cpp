@@ -16,6 +16,7 @@
 #include <glm/geometric.hpp>
 
 #include "07_attenuation/attenuation.hpp"
+#include "08_point_and_spot_lights/spot.hpp"
 #include "10_light_culling/light_culling.hpp"
 #include "10_light_culling/light_lists.hpp"
 #include "10_light_culling/tile_bounds.hpp"
@@ -50,6 +51,13 @@ class LightCulling final : public shadelab::Lesson {
     options.add_choice("output", {"shaded", "heat_map"},
                        "heat_map: the number of lights in each pixel's list, blue (few) to red");
     options.add_number("heat_scale", 16, 1, 4096, "heat_map: the light count shown as red");
+  }
+
+  void declare_object(shadelab::OptionSet& parameters) override {
+    lesson::declare_attenuation_object(parameters);  // chapter 06's shininess
+  }
+  void declare_light(shadelab::OptionSet& parameters) override {
+    lesson::declare_spot_light(parameters);  // chapters 07 and 08's range, curve and cone
   }
 
   void setup(shadelab::ShaderLibrary& shaders, const shadelab::Scene& scene) override {
@@ -94,7 +102,9 @@ class LightCulling final : public shadelab::Lesson {
     noted_method_ = method;
   }
 
-  std::string frame_note(const shadelab::Frame& /*frame*/) const {
+  // The window's panel shows it next to the frame time: the lights a pixel loops over, from the
+  // lists on the CPU (the GPU is never asked).
+  [[nodiscard]] std::string frame_note(const shadelab::Frame& /*frame*/) const override {
     std::array<char, 96> text{};
     const char* unit = noted_method_ == lesson::ListMethod::per_object   ? "lights per object"
                        : noted_method_ == lesson::ListMethod::clustered ? "lights per cluster"
