@@ -30,6 +30,7 @@ Exit status: 0 success, 1 a check failed, 2 a usage error.
 
 import argparse
 import concurrent.futures
+import csv
 import html.parser
 import json
 import os
@@ -169,6 +170,114 @@ def mutation_table(root, rel_path, where):
     return lines
 
 
+# --- benchmark tables ----------------------------------------------------------------------
+
+
+def bench_rows(root, where):
+    path = root / "book" / "benchmarks" / "bench.csv"
+    try:
+        with open(path, encoding="utf-8") as file:
+            return list(csv.DictReader(file))
+    except OSError as error:
+        raise BookError(f"{where}: cannot read {path.relative_to(root)}: {error}") from None
+
+
+def ms(value):
+    number = float(value)
+    return f"{number:.3g}" if number < 100 else f"{number:.0f}"
+
+
+def bench_table(root, which, where):
+    """A table of book/benchmarks/bench.csv, so that no number on the page is typed in:
+    `all` every row; `many_lights` the light-list rows with their ratios; `targets` issue 12's
+    targets against the run."""
+    rows = bench_rows(root, where)
+    many = [r for r in rows if r["suite"].startswith("many_lights_")]
+    if which == "all":
+        lines = ["| suite | variant | lights | median ms (p10-p90) | CPU ms | load | max / RMSE "
+                 "(8-bit) vs reference |", "|---|---|---|---|---|---|---|"]
+        for r in rows:
+            error = (f"{float(r['max_8bit']):g} / {float(r['rmse_8bit']):.3f}"
+                     if float(r["max_8bit"]) >= 0 else r["note"].replace("|", "\\|"))
+            cpu = ms(r["cpu_median_ms"]) if float(r["cpu_median_ms"]) >= 0 else "-"
+            lines.append(f"| {r['suite']} | {r['variant']} | {r['lights'] or '-'} | "
+                         f"{ms(r['median_ms'])} ({ms(r['p10_ms'])}-{ms(r['p90_ms'])}) | {cpu} | "
+                         f"{float(r['load_average']):.1f} | {error} |")
+        return lines
+    index = {(r["suite"], int(r["lights"]), r["variant"]): r for r in many}
+
+    def cpu(suite, lights, variant):
+        row = index.get((suite, lights, variant))
+        return float(row["cpu_median_ms"]) if row else None
+
+    def wall(suite, lights, variant):
+        row = index.get((suite, lights, variant))
+        return float(row["median_ms"]) if row else None
+
+    if which == "many_lights":
+        lines = ["| layout | lights | method | median ms (p10-p90) | CPU ms | lights per pixel | "
+                 "÷ oracle (wall / CPU) | per_object ÷ this (wall / CPU) |",
+                 "|---|---|---|---|---|---|---|---|"]
+        for r in many:
+            suite, lights = r["suite"], int(r["lights"])
+            oracle = (wall(suite, lights, "oracle"), cpu(suite, lights, "oracle"))
+            per_object = (wall(suite, lights, "per_object"), cpu(suite, lights, "per_object"))
+            this = (float(r["median_ms"]), float(r["cpu_median_ms"]))
+            over = (f"{this[0] / oracle[0]:.2f} / {this[1] / oracle[1]:.2f}"
+                    if oracle[0] else "-")
+            gain = (f"{per_object[0] / this[0]:.2f} / {per_object[1] / this[1]:.2f}"
+                    if per_object[0] else "-")
+            lines.append(f"| {suite.replace('many_lights_', '')} | {lights} | {r['variant']} | "
+                         f"{ms(r['median_ms'])} ({ms(r['p10_ms'])}-{ms(r['p90_ms'])}) | "
+                         f"{ms(r['cpu_median_ms'])} | {float(r['lights_per_pixel']):.3g} | "
+                         f"{over} | {gain} |")
+        return lines
+    if which == "targets":
+        best = {}
+        for suite, lights in {(r["suite"], int(r["lights"])) for r in many}:
+            candidates = [(v, wall(suite, lights, v), cpu(suite, lights, v))
+                          for v in ("tiled", "clustered") if wall(suite, lights, v)]
+            if candidates:
+                best[(suite, lights)] = min(candidates, key=lambda c: c[1])
+        lines = ["| target | measured (wall / CPU) | met |", "|---|---|---|"]
+
+        def target(text, value, limit, larger_is_better):
+            if value is None:
+                lines.append(f"| {text} | not in this run | - |")
+                return
+            ok = all((v >= limit) if larger_is_better else (v <= limit) for v in value)
+            lines.append(f"| {text} | {value[0]:.2f} / {value[1]:.2f} | "
+                         f"{'yes' if ok else 'no'} |")
+
+        def ratio(a, b):
+            return (a[0] / b[0], a[1] / b[1]) if a[0] and b[0] else None
+
+        b256 = best.get(("many_lights_b_plane", 256))
+        if b256:
+            name = b256[0]
+            per_object = (wall("many_lights_b_plane", 256, "per_object"),
+                          cpu("many_lights_b_plane", 256, "per_object"))
+            oracle = (wall("many_lights_b_plane", 256, "oracle"),
+                      cpu("many_lights_b_plane", 256, "oracle"))
+            target(f"(b) 256 lights: per_object ÷ {name}, at least 30",
+                   ratio(per_object, b256[1:]), 30, True)
+            target(f"(b) 256 lights: {name} ÷ oracle, at most 1.5", ratio(b256[1:], oracle), 1.5,
+                   False)
+        b4096 = best.get(("many_lights_b_plane", 4096))
+        if b4096:
+            oracle = (wall("many_lights_b_plane", 4096, "oracle"),
+                      cpu("many_lights_b_plane", 4096, "oracle"))
+            target(f"(b) 4096 lights: {b4096[0]} ÷ oracle, at most 2", ratio(b4096[1:], oracle),
+                   2, False)
+        a = ("many_lights_a_objects", 256)
+        tiled = (wall(*a, "tiled"), cpu(*a, "tiled"))
+        per_object = (wall(*a, "per_object"), cpu(*a, "per_object"))
+        target("(a) 256 lights: tiled ÷ per_object, at most 1.05",
+               ratio(tiled, per_object) if tiled[0] and per_object[0] else None, 1.05, False)
+        return lines
+    raise BookError(f"{where}: `!bench-table` takes all, many_lights or targets, not {which}")
+
+
 # --- exercises and their answers ------------------------------------------------------------
 
 
@@ -250,6 +359,8 @@ def expand(root, md, figures, diagrams):
                 out.append(f"![{words[2]}](figures/{words[1]}.svg)")
             elif words[0] == "!mutations" and len(words) == 2:
                 out += mutation_table(root, words[1], where)
+            elif words[0] == "!bench-table" and len(words) == 2:
+                out += bench_table(root, words[1], where)
             elif words == ["!solution"]:
                 if in_solution:
                     raise BookError(f"{where}: `!solution` inside the block opened at "
@@ -264,7 +375,8 @@ def expand(root, md, figures, diagrams):
             else:
                 raise BookError(f"{where}: unknown or malformed directive (expected "
                                 '`!listing PATH REGION`, `!figure CHAPTER VIEW "CAPTION"`, '
-                                '`!diagram NAME "CAPTION"`, `!mutations PATH`, `!solution` or '
+                                '`!diagram NAME "CAPTION"`, `!mutations PATH`, '
+                                '`!bench-table WHICH`, `!solution` or '
                                 "`!end-solution`)")
         except BookError as error:
             errors.append(str(error))
