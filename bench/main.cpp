@@ -44,6 +44,10 @@ struct Config {
   std::vector<Layout> layouts;
   int many_size = 256;
   int reference_max_lights = 256;  // the reference shades every light: slow beyond this
+  int slow_max_lights = 1024;
+  std::vector<std::string> many_methods = {"naive", "per_object", "tiled", "clustered", "oracle"};
+  std::vector<float> cut_offs = {1e-1F, 1e-2F, 1e-3F, 1e-4F};
+  int cut_off_size = 512;
   FrameBudget budget;
   fs::path out;
 };
@@ -126,103 +130,141 @@ void copy_metrics(Result& r, const shadelab::reference::ErrorMetrics& metrics) {
   r.rmse_8bit = metrics.rmse_8bit;
 }
 
-// The mean length of the lists a method builds for this view (the lights a pixel evaluates;
-// per_object and naive: per object, which is per pixel too when one object fills the image).
-double mean_list_length(const shadelab::Scene& scene, const std::string& method, int size,
-                        int tile_size, int slices) {
+// The lights a method's shader evaluates per pixel, averaged over the pixels the reference's
+// rays hit: per_object the list of the object hit (the reference's part / 64), tiled the
+// pixel's tile, clustered its tile and the slice of its hit point's depth, oracle the lights
+// that reach the hit point (as the oracle's own lists).
+double lights_per_pixel(const shadelab::Scene& scene, const std::string& method,
+                        const shadelab::reference::ReferenceImage& hits) {
   const shadelab::Camera& camera = scene.view.camera;
+  const std::vector<shadelab::LightSpec>& lights = scene.view.lights;
   const lesson::CullRule rule{!scene.view.options.is("attenuation", "classic")};
-  if (method == "naive") return static_cast<double>(scene.view.lights.size());
-  if (method == "per_object") {
-    std::vector<shadelab::BoundingSphere> bounds;
-    for (const shadelab::SceneObject& object : scene.objects) bounds.push_back(lesson::world_bounds(object));
-    return lesson::object_lists(scene.view.lights, bounds, rule).mean_length;
+  const glm::ivec2 size(hits.width, hits.height);
+  const int tile_size = 16;  // the chapter's default, which the bench uses
+  const lesson::TileGrid grid =
+      lesson::make_tile_grid(size, tile_size, camera.projection(1.0F), camera.near_plane);
+  const lesson::DepthSlices depth = lesson::make_depth_slices(method == "clustered" ? 16 : 1,
+                                                              camera.near_plane, camera.far_plane);
+  std::vector<shadelab::BoundingSphere> bounds;
+  for (const shadelab::SceneObject& object : scene.objects)
+    bounds.push_back(lesson::world_bounds(object));
+  const lesson::LightLists lists =
+      method == "naive"        ? lesson::single_list(lights.size())
+      : method == "per_object" ? lesson::object_lists(lights, bounds, rule)
+                               : lesson::grid_lists(lights, camera.view(), grid, depth, rule);
+  const glm::vec3 forward = glm::normalize(camera.target - camera.position);
+  double total = 0.0;
+  long covered = 0;
+  for (int y = 0; y < size.y; ++y) {
+    for (int x = 0; x < size.x; ++x) {
+      const std::size_t i = hits.index(x, y);
+      if (hits.coverage[i] == shadelab::reference::Coverage::background) continue;
+      ++covered;
+      const glm::vec3 hit(hits.position[i]);
+      if (method == "naive") {
+        total += static_cast<double>(lights.size());
+        continue;
+      }
+      if (method == "per_object") {
+        total += lists.cells.at(static_cast<std::size_t>(hits.part[i] / 64)).y;
+        continue;
+      }
+      const glm::ivec2 tile = glm::ivec2(x, size.y - 1 - y) / tile_size;
+      const int slice = lesson::slice_of(glm::dot(hit - camera.position, forward), depth);
+      const glm::ivec2 cell = lists.cells.at(
+          static_cast<std::size_t>((slice * grid.count.y + tile.y) * grid.count.x + tile.x));
+      if (method != "oracle") {
+        total += cell.y;
+        continue;
+      }
+      const float slack = 0.01F * glm::length(hit - camera.position) + 1e-3F;  // as the oracle's
+      for (int k = 0; k < cell.y; ++k) {
+        const std::int32_t light = lists.indices[static_cast<std::size_t>(cell.x + k)];
+        total += lesson::light_reaches(lights[static_cast<std::size_t>(light)], {hit, slack}, rule);
+      }
+    }
   }
-  const lesson::TileGrid grid = lesson::make_tile_grid({size, size}, tile_size,
-                                                       camera.projection(1.0F), camera.near_plane);
-  const lesson::DepthSlices depth = lesson::make_depth_slices(
-      method == "clustered" ? slices : 1, camera.near_plane, camera.far_plane);
-  return lesson::grid_lists(scene.view.lights, camera.view(), grid, depth, rule).mean_length;
+  return covered > 0 ? total / static_cast<double>(covered) : 0.0;
 }
 
 // One layout at one light count: chapter 10's four methods and the oracle, set up together and
 // timed interleaved (time_interleaved), then each last frame against the reference (up to
 // reference_max_lights; beyond, the reference's own cost, every light at every pixel in double,
 // is too high) and against naive's image, bit for bit.
-Task many_lights_task(Layout layout, int lights, const Config& config) {
+Task many_lights_task(Layout layout, int lights, const std::vector<std::string>& methods,
+                      const Config& config) {
   const std::string name = std::string(layout_name(layout)) + "_" + std::to_string(lights);
-  return {"10_light_culling", "many_lights: " + name, [=, &config] {
-            const std::string chapter_name = "10_light_culling";
-            const shadelab::ChapterInfo& chapter = shadelab::registered_chapter(chapter_name);
-            const json view = many_lights_view(layout, lights, "range");
-            const fs::path file = config.out / "views" / ("many_lights_" + name + ".json");
-            fs::create_directories(file.parent_path());
-            std::ofstream(file) << view.dump(2);
-            const int size = config.many_size;
-            const auto model = shadelab::reference::chapter_model(chapter_name, chapter.directory,
-                                                                  shadelab::Pipeline(chapter_name).schema());
-            // The oracle's hit points: the reference without lights (its shading is not needed).
-            shadelab::View unlit = shadelab::load_view(file, model.schema);
-            unlit.lights.clear();
-            const auto hits = shadelab::reference::render_reference(unlit, model, size, size);
+  return {
+      "10_light_culling", "many_lights: " + name, [=, &config] {
+        const std::string chapter_name = "10_light_culling";
+        const shadelab::ChapterInfo& chapter = shadelab::registered_chapter(chapter_name);
+        const json view = many_lights_view(layout, lights, "range");
+        const fs::path file = config.out / "views" / ("many_lights_" + name + ".json");
+        fs::create_directories(file.parent_path());
+        std::ofstream(file) << view.dump(2);
+        const int size = config.many_size;
+        const auto model = shadelab::reference::chapter_model(
+            chapter_name, chapter.directory, shadelab::Pipeline(chapter_name).schema());
+        // The oracle's hit points: the reference without lights (its shading is not needed).
+        shadelab::View unlit = shadelab::load_view(file, model.schema);
+        unlit.lights.clear();
+        const auto hits = shadelab::reference::render_reference(unlit, model, size, size);
 
-            const std::vector<std::string> methods = {"naive", "per_object", "tiled", "clustered",
-                                                      "oracle"};
-            std::vector<std::unique_ptr<shadelab::Pipeline>> drivers;
-            for (const std::string& method : methods) {
-              drivers.push_back(method == "oracle"
-                                    ? std::make_unique<shadelab::Pipeline>(make_oracle_lesson(hits), chapter)
-                                    : std::make_unique<shadelab::Pipeline>(chapter_name));
-              drivers.back()->setup(method_view(view, method == "oracle" ? "" : method, file,
-                                                drivers.back()->schema()));
-            }
-            std::vector<std::unique_ptr<shadelab::RenderTarget>> targets;
-            std::vector<std::function<void()>> frames;
-            for (std::size_t i = 0; i < drivers.size(); ++i) {
-              targets.push_back(std::make_unique<shadelab::RenderTarget>(size, size));
-              frames.emplace_back([&, i] { drivers[i]->render(*targets[i]); });
-            }
-            const double load_before = load_average();
-            const std::vector<FrameTimes> times = time_interleaved(frames, config.budget);
-            const double load_after = load_average();
-            std::optional<shadelab::reference::ReferenceImage> reference;
-            if (lights <= config.reference_max_lights) {
-              reference = shadelab::reference::render_reference(shadelab::load_view(file, model.schema),
-                                                                model, size, size);
-            }
-            const shadelab::Image naive = targets[0]->read();
-            std::vector<Result> results;
-            for (std::size_t i = 0; i < drivers.size(); ++i) {
-              Result r;
-              r.suite = std::string("many_lights_") + layout_name(layout);
-              r.variant = methods[i];
-              r.chapter = chapter_name;
-              r.width = size;
-              r.height = size;
-              r.lights = lights;
-              r.time = times[i];
-              r.load = (load_before + load_after) / 2.0;
-              const shadelab::Image image = targets[i]->read();
-              if (reference) copy_metrics(r, shadelab::reference::compare_to_reference(image, *reference, {true}));
-              const bool identical =
-                  image.pixels.size() == naive.pixels.size() &&
-                  std::memcmp(image.pixels.data(), naive.pixels.data(),
-                              image.pixels.size() * sizeof(glm::vec4)) == 0;
-              std::ostringstream note;
-              note.precision(3);
-              const double per_pixel = methods[i] == "oracle"
-                                           ? 0.0
-                                           : mean_list_length(drivers[i]->scene(), methods[i], size, 16, 16);
-              note << drivers[i]->scene().objects.size() << " objects; "
-                   << (methods[i] == "oracle" ? std::string("exact per-pixel lists")
-                                              : "lists hold " + std::to_string(per_pixel).substr(0, 6) +
-                                                    " lights on average")
-                   << (identical ? "; bit-identical to naive" : "; differs from naive");
-              r.note = note.str();
-              results.push_back(r);
-            }
-            return results;
-          }};
+        std::vector<std::unique_ptr<shadelab::Pipeline>> drivers;
+        for (const std::string& method : methods) {
+          drivers.push_back(
+              method == "oracle"
+                  ? std::make_unique<shadelab::Pipeline>(make_oracle_lesson(hits), chapter)
+                  : std::make_unique<shadelab::Pipeline>(chapter_name));
+          drivers.back()->setup(
+              method_view(view, method == "oracle" ? "" : method, file, drivers.back()->schema()));
+        }
+        std::vector<std::unique_ptr<shadelab::RenderTarget>> targets;
+        std::vector<std::function<void()>> frames;
+        for (std::size_t i = 0; i < drivers.size(); ++i) {
+          targets.push_back(std::make_unique<shadelab::RenderTarget>(size, size));
+          frames.emplace_back([&, i] { drivers[i]->render(*targets[i]); });
+        }
+        const double load_before = load_average();
+        const std::vector<FrameTimes> times = time_interleaved(frames, config.budget);
+        const double load_after = load_average();
+        std::optional<shadelab::reference::ReferenceImage> reference;
+        if (lights <= config.reference_max_lights) {
+          reference = shadelab::reference::render_reference(shadelab::load_view(file, model.schema),
+                                                            model, size, size);
+        }
+        const shadelab::Image naive = targets[0]->read();
+        std::vector<Result> results;
+        for (std::size_t i = 0; i < drivers.size(); ++i) {
+          Result r;
+          r.suite = std::string("many_lights_") + layout_name(layout);
+          r.variant = methods[i];
+          r.chapter = chapter_name;
+          r.width = size;
+          r.height = size;
+          r.lights = lights;
+          r.time = times[i];
+          r.load = (load_before + load_after) / 2.0;
+          const shadelab::Image image = targets[i]->read();
+          if (reference)
+            copy_metrics(r, shadelab::reference::compare_to_reference(image, *reference, {true}));
+          const bool identical = image.pixels.size() == naive.pixels.size() &&
+                                 std::memcmp(image.pixels.data(), naive.pixels.data(),
+                                             image.pixels.size() * sizeof(glm::vec4)) == 0;
+          std::ostringstream note;
+          note.precision(3);
+          const double per_pixel = lights_per_pixel(drivers[i]->scene(), methods[i], hits);
+          r.lights_per_pixel = per_pixel;
+          note << drivers[i]->scene().objects.size() << " objects; " << per_pixel
+               << " lights evaluated per covered pixel"
+               << (methods[0] != "naive" ? ""
+                   : identical           ? "; bit-identical to naive"
+                                         : "; differs from naive");
+          r.note = note.str();
+          results.push_back(r);
+        }
+        return results;
+      }};
 }
 
 // Classic attenuation never reaches 0: per-object lists with a cut-off epsilon trade error for
@@ -236,8 +278,8 @@ Task cut_off_task(const std::string& variant, float epsilon, const std::string& 
             const json view = many_lights_view(Layout::objects, 256, attenuation);
             std::string name = "attenuation_" + variant;
             for (char& c : name) c = (c == ' ' || c == ',') ? '_' : c;
-            Result r = measure(driver, view, name, "10_light_culling", config.many_size,
-                               config.many_size, config);
+            Result r = measure(driver, view, name, "10_light_culling", config.cut_off_size,
+                               config.cut_off_size, config);
             r.suite = "attenuation";
             r.variant = variant;
             r.lights = 256;
@@ -329,10 +371,21 @@ std::vector<Task> all_tasks(const Config& config) {
     }
   }
   for (const Layout layout : config.layouts) {
-    for (const int lights : config.light_counts) tasks.push_back(many_lights_task(layout, lights, config));
+    for (const int lights : config.light_counts) {
+      // Every light at every pixel of a 512x512 frame costs seconds from 1024 lights on (tens of
+      // seconds at 4096): naive stops at config.slow_max_lights, and so does per_object where
+      // one object fills the image (it is naive there).
+      std::vector<std::string> methods;
+      for (const std::string& method : config.many_methods) {
+        const bool slow =
+            method == "naive" || (method == "per_object" && layout != Layout::objects);
+        if (!slow || lights <= config.slow_max_lights) methods.push_back(method);
+      }
+      tasks.push_back(many_lights_task(layout, lights, methods, config));
+    }
   }
   tasks.push_back(cut_off_task("classic, no cut-off", 0.0F, "classic", config));
-  for (const float epsilon : {1e-1F, 1e-2F, 1e-3F, 1e-4F}) {
+  for (const float epsilon : config.cut_offs) {
     std::ostringstream label;
     label << "classic, cut-off " << epsilon;
     tasks.push_back(cut_off_task(label.str(), epsilon, "classic", config));
@@ -374,14 +427,19 @@ int main(int argc, char** argv) {
       config.light_counts = {16, 64};
       config.layouts = {Layout::objects, Layout::plane};
       config.many_size = 64;
+      config.cut_off_size = 64;
       config.budget = {0, 1, 1, 0.0};
     } else if (quick) {
-      config.sizes = {128, 256};
-      config.segments = {8, 16, 32, 64, 128, 256};
+      config.sizes = {128};
+      config.segments = {8, 32, 128};
       config.light_counts = {256};
       config.layouts = {Layout::objects, Layout::plane};
       config.many_size = 512;
-      config.budget = {2, 10, 40, 0.5};
+      config.many_methods = {"per_object", "tiled", "clustered", "oracle"};
+      config.reference_max_lights = 0;
+      config.cut_offs = {1e-2F};
+      config.cut_off_size = 128;
+      config.budget = {1, 10, 40, 0.25};
     } else {
       config.sizes = {128, 256, 512};
       config.segments = {8, 16, 32, 64, 128, 256};

@@ -1,11 +1,11 @@
 #include "bench/many_lights.hpp"
 
+#include <glm/geometric.hpp>
+
 #include <cmath>
 #include <cstdint>
 #include <utility>
 #include <vector>
-
-#include <glm/geometric.hpp>
 
 #include "07_attenuation/attenuation.hpp"
 #include "08_point_and_spot_lights/spot.hpp"
@@ -17,9 +17,12 @@ namespace bench {
 
 const char* layout_name(Layout layout) {
   switch (layout) {
-    case Layout::objects: return "a_objects";
-    case Layout::plane: return "b_plane";
-    case Layout::room: return "c_room";
+    case Layout::objects:
+      return "a_objects";
+    case Layout::plane:
+      return "b_plane";
+    case Layout::room:
+      return "c_room";
   }
   return "";
 }
@@ -60,7 +63,9 @@ nlohmann::json many_lights_view(Layout layout, int lights, const std::string& at
     for (int i = 0; i < grid * grid; ++i) {
       view["objects"].push_back(
           {{"position", {(i % grid) * spacing - half, 0, (i / grid) * spacing - half}},
-           {"scale", 0.55}, {"segments", 32}, {"color", {0.6 + 0.3 * ((i * 7) % 5) / 4.0, 0.7, 0.8}},
+           {"scale", 0.55},
+           {"segments", 32},
+           {"color", {0.6 + 0.3 * ((i * 7) % 5) / 4.0, 0.7, 0.8}},
            {"shininess", 24}});
     }
     for (int i = 0; i < lights; ++i) {
@@ -70,8 +75,7 @@ nlohmann::json many_lights_view(Layout layout, int lights, const std::string& at
                                         (1.1 + 0.3 * std::fmod(i * 0.37, 1.0)) * shrink));
     }
   } else if (layout == Layout::plane) {
-    view["camera"] = {{"position", {0, 7, 11}}, {"target", {0, 0, -1}}, {"fov_y", 50},
-                      {"far", 60}};
+    view["camera"] = {{"position", {0, 7, 11}}, {"target", {0, 0, -1}}, {"fov_y", 50}, {"far", 60}};
     view["objects"].push_back({{"mesh", "plane"}, {"scale", 20}, {"shininess", 16}});
     for (int i = 0; i < lights; ++i) {
       const auto [u, v] = scatter(i);
@@ -80,16 +84,24 @@ nlohmann::json many_lights_view(Layout layout, int lights, const std::string& at
     }
   } else {
     view["camera"] = {{"position", {0, 3.0, 7.5}}, {"target", {0, 1.0, 0}}, {"fov_y", 55}};
-    view["objects"] = {
-        {{"mesh", "plane"}, {"scale", 4}},
-        {{"mesh", "plane"}, {"position", {0, 2, -4}}, {"rotation", {90, 0, 0}}, {"scale", {4, 1, 2}}},
-        {{"mesh", "plane"}, {"position", {-4, 2, 0}}, {"rotation", {0, 0, -90}}, {"scale", {2, 1, 4}}},
-        {{"mesh", "plane"}, {"position", {4, 2, 0}}, {"rotation", {0, 0, 90}}, {"scale", {2, 1, 4}}},
-        {{"mesh", "cube"}, {"position", {-1.6, 0.6, -1.2}}, {"scale", 0.6}},
-        {{"mesh", "sphere"}, {"position", {1.4, 0.7, -0.8}}, {"scale", 0.7}},
-        {{"mesh", "torus"}, {"position", {0.2, 0.3, 1.2}}, {"scale", 0.9}}};
-    view["lights"].push_back({{"type", "directional"}, {"direction", {-0.3, -1, -0.4}},
-                              {"intensity", 0.1}});
+    view["objects"] = {{{"mesh", "plane"}, {"scale", 4}},
+                       {{"mesh", "plane"},
+                        {"position", {0, 2, -4}},
+                        {"rotation", {90, 0, 0}},
+                        {"scale", {4, 1, 2}}},
+                       {{"mesh", "plane"},
+                        {"position", {-4, 2, 0}},
+                        {"rotation", {0, 0, -90}},
+                        {"scale", {2, 1, 4}}},
+                       {{"mesh", "plane"},
+                        {"position", {4, 2, 0}},
+                        {"rotation", {0, 0, 90}},
+                        {"scale", {2, 1, 4}}},
+                       {{"mesh", "cube"}, {"position", {-1.6, 0.6, -1.2}}, {"scale", 0.6}},
+                       {{"mesh", "sphere"}, {"position", {1.4, 0.7, -0.8}}, {"scale", 0.7}},
+                       {{"mesh", "torus"}, {"position", {0.2, 0.3, 1.2}}, {"scale", 0.9}}};
+    view["lights"].push_back(
+        {{"type", "directional"}, {"direction", {-0.3, -1, -0.4}}, {"intensity", 0.1}});
     for (int i = 1; i < lights; ++i) {
       const auto [u, v] = scatter(i);
       view["lights"].push_back(light_at(i, (u - 0.5) * 7.4, 0.15 + 3.4 * std::fmod(i * 0.41, 1.0),
@@ -118,7 +130,8 @@ class ListedLights : public shadelab::Lesson {
   void setup(shadelab::ShaderLibrary& shaders, const shadelab::Scene& scene) override {
     objects_.load(scene);
     buffers_ = std::make_unique<lesson::LightListBuffers>();
-    program_ = &shaders.program({"03_inverse_transpose/world_normals.vert", "light_culling.frag", {}});
+    program_ =
+        &shaders.program({"03_inverse_transpose/world_normals.vert", "light_culling.frag", {}});
     for (const shadelab::SceneObject& object : scene.objects) {
       bounds_.push_back(lesson::world_bounds(object));
     }
@@ -188,7 +201,8 @@ class Oracle final : public ListedLights {
         const glm::vec3 hit(reference_.position[pixel]);
         const float slack = 0.01F * glm::length(hit - frame.camera_position) + 1e-3F;
         const glm::ivec2 tile = glm::ivec2(x, row) / 16;
-        const glm::ivec2 candidates = tiles.cells[static_cast<std::size_t>(tile.y * grid.count.x + tile.x)];
+        const glm::ivec2 candidates =
+            tiles.cells[static_cast<std::size_t>(tile.y * grid.count.x + tile.x)];
         for (int k = 0; k < candidates.y; ++k) {
           const std::int32_t light = tiles.indices[static_cast<std::size_t>(candidates.x + k)];
           if (lesson::light_reaches(lights[static_cast<std::size_t>(light)], {hit, slack}, rule)) {
@@ -220,7 +234,8 @@ class ObjectLists final : public ListedLights {
 
 }  // namespace
 
-std::unique_ptr<shadelab::Lesson> make_oracle_lesson(shadelab::reference::ReferenceImage reference) {
+std::unique_ptr<shadelab::Lesson> make_oracle_lesson(
+    shadelab::reference::ReferenceImage reference) {
   return std::make_unique<Oracle>(std::move(reference));
 }
 

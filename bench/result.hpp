@@ -13,6 +13,7 @@ struct Result {
   std::string chapter;
   int segments = 0;  // the sphere's tessellation, 0 where not a sphere sweep
   int lights = 0;    // the scene's light count, 0 where not a many-lights row
+  double lights_per_pixel = -1;  // lights evaluated per covered pixel, -1 where not counted
   int width = 0;
   int height = 0;
   FrameTimes time;

@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "common/platform/context.hpp"
-#include "common/core/error.hpp"
 #include "common/app/pipeline.hpp"
+#include "common/core/error.hpp"
+#include "common/platform/context.hpp"
 
 using namespace shadelab;
 namespace fs = std::filesystem;

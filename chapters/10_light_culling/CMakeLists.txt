@@ -1,5 +1,5 @@
 shadelab_add_chapter(
-  DESCRIPTION "Light culling: thousands of lights from a texture buffer, each pixel looping over the tile's or cluster's list"
+  DESCRIPTION "Light culling: thousands of lights in a texture buffer; each pixel loops over its tile's or cluster's list"
   LESSON light_culling.cpp light_lists.cpp tile_bounds.cpp
   SOURCES main.cpp
   USES 09_light_structs

@@ -18,6 +18,18 @@ ListMethod list_method(const std::string& name) {
   return ListMethod::tiled;
 }
 
+TileGrid make_tile_grid(glm::ivec2 image, int tile_size, const glm::mat4& projection,
+                        float near_plane) {
+  TileGrid grid;
+  grid.image = image;
+  grid.tile_size = tile_size;
+  grid.count = (image + tile_size - 1) / tile_size;
+  grid.scale_x = projection[0][0];
+  grid.scale_y = projection[1][1];
+  grid.near_plane = near_plane;
+  return grid;
+}
+
 DepthSlices make_depth_slices(int count, float near_plane, float far_plane) {
   return {count, near_plane, static_cast<float>(count) / std::log(far_plane / near_plane)};
 }

@@ -54,8 +54,7 @@ struct LightLists {
 LightLists single_list(std::size_t light_count);
 // One list per object, from the objects' world bounding spheres.
 LightLists object_lists(const std::vector<shadelab::LightSpec>& lights,
-                        const std::vector<shadelab::BoundingSphere>& objects,
-                        const CullRule& rule);
+                        const std::vector<shadelab::BoundingSphere>& objects, const CullRule& rule);
 // One list per tile (slices.count == 1) or per cluster. `view` is the camera's view matrix.
 // A light without an exact cut-off (directional, no range, or the classic curve in force) is in
 // every list; a spot is bounded by its range sphere alone (its cone would only tighten it).

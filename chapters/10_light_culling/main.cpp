@@ -5,6 +5,8 @@
 // reaching the object (per_object), the lights whose range sphere covers the screen tile
 // (tiled) or the tile's depth slice (clustered). A light is left out of a list only where it
 // adds exactly 0, so every method draws the same image to the bit.
+#include <glm/geometric.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cstdio>
@@ -12,8 +14,6 @@
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <glm/geometric.hpp>
 
 #include "07_attenuation/attenuation.hpp"
 #include "08_point_and_spot_lights/spot.hpp"
@@ -78,7 +78,8 @@ class LightCulling final : public shadelab::Lesson {
     buffers_->upload(lights, lists);
     buffers_->bind(shader);
     lesson::set_attenuation_options(shader, frame.options);
-    const bool grid = method == lesson::ListMethod::tiled || method == lesson::ListMethod::clustered;
+    const bool grid =
+        method == lesson::ListMethod::tiled || method == lesson::ListMethod::clustered;
     const auto tile_size = static_cast<int>(frame.options.number("tile_size"));
     const glm::ivec2 tiles = (frame.size + tile_size - 1) / tile_size;
     const lesson::DepthSlices slices = depth_slices(method, frame);
@@ -106,7 +107,7 @@ class LightCulling final : public shadelab::Lesson {
   // lists on the CPU (the GPU is never asked).
   [[nodiscard]] std::string frame_note(const shadelab::Frame& /*frame*/) const override {
     std::array<char, 96> text{};
-    const char* unit = noted_method_ == lesson::ListMethod::per_object   ? "lights per object"
+    const char* unit = noted_method_ == lesson::ListMethod::per_object  ? "lights per object"
                        : noted_method_ == lesson::ListMethod::clustered ? "lights per cluster"
                                                                         : "lights per pixel";
     std::snprintf(text.data(), text.size(), "%.1f %s", note_, unit);
@@ -132,7 +133,7 @@ class LightCulling final : public shadelab::Lesson {
     const lesson::CullRule rule{!frame.options.is("attenuation", "classic")};
     const auto tile_size = static_cast<int>(frame.options.number("tile_size"));
     const lesson::DepthSlices slices = depth_slices(method, frame);
-    ListKey key{lights,    frame.view,  frame.projection,       frame.size,
+    ListKey key{lights,    frame.view,   frame.projection,      frame.size,
                 tile_size, slices.count, rule.range_attenuation};
     auto& [built_for, lists] = cache_[method];
     if (built_for == key && !lists.cells.empty()) return lists;
@@ -168,7 +169,8 @@ class LightCulling final : public shadelab::Lesson {
   const shadelab::ShaderProgram& program(int types) {
     const shadelab::ShaderProgram*& found = programs_[types];
     if (found == nullptr) {
-      found = &shaders_->program({"03_inverse_transpose/world_normals.vert", "light_culling.frag",
+      found = &shaders_->program({"03_inverse_transpose/world_normals.vert",
+                                  "light_culling.frag",
                                   {"LIGHT_TYPES_PRESENT " + std::to_string(types)}});
     }
     return *found;

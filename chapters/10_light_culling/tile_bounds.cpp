@@ -1,26 +1,14 @@
 #include "10_light_culling/tile_bounds.hpp"
 
+#include <glm/common.hpp>
+#include <glm/vector_relational.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 
-#include <glm/common.hpp>
-#include <glm/vector_relational.hpp>
-
 namespace lesson {
-
-TileGrid make_tile_grid(glm::ivec2 image, int tile_size, const glm::mat4& projection,
-                        float near_plane) {
-  TileGrid grid;
-  grid.image = image;
-  grid.tile_size = tile_size;
-  grid.count = (image + tile_size - 1) / tile_size;
-  grid.scale_x = projection[0][0];
-  grid.scale_y = projection[1][1];
-  grid.near_plane = near_plane;
-  return grid;
-}
 
 namespace {
 
@@ -52,7 +40,7 @@ void axis_bounds(double c, double depth, double radius, double& low, double& hig
 
 // [sphere-tiles]
 TileRange sphere_tiles(const glm::vec3& view_center, float radius, const TileGrid& grid) {
-  const float depth = -view_center.z;  // the camera looks down -z
+  const float depth = -view_center.z;               // the camera looks down -z
   if (depth + radius < grid.near_plane) return {};  // wholly in front of the near plane
   // A relative margin for float rounding: a tile is kept when in doubt, never dropped.
   const double r = static_cast<double>(radius) * 1.0001 + 1e-6;

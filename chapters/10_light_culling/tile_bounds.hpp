@@ -22,7 +22,8 @@ struct TileGrid {
   float near_plane = 0.1F;
 };
 
-// The grid for an image of `image` pixels under `projection` (a glm::perspective matrix).
+// The grid for an image of `image` pixels under `projection` (a glm::perspective matrix);
+// defined in light_lists.cpp, which builds the lists on it.
 TileGrid make_tile_grid(glm::ivec2 image, int tile_size, const glm::mat4& projection,
                         float near_plane);
 
