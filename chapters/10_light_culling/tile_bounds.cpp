@@ -40,16 +40,19 @@ void axis_bounds(double c, double depth, double radius, double& low, double& hig
 
 // [sphere-tiles]
 TileRange sphere_tiles(const glm::vec3& view_center, float radius, const TileGrid& grid) {
-  const float depth = -view_center.z;               // the camera looks down -z
-  if (depth + radius < grid.near_plane) return {};  // wholly in front of the near plane
+  const glm::dvec3 center(view_center);
+  const double depth = -center.z;  // the camera looks down -z
+  if (depth + static_cast<double>(radius) < static_cast<double>(grid.near_plane)) {
+    return {};  // wholly in front of the near plane
+  }
   // A relative margin for float rounding: a tile is kept when in doubt, never dropped.
   const double r = static_cast<double>(radius) * 1.0001 + 1e-6;
   double low_x = 0.0;
   double high_x = 0.0;
   double low_y = 0.0;
   double high_y = 0.0;
-  axis_bounds(view_center.x, depth, r, low_x, high_x);
-  axis_bounds(view_center.y, depth, r, low_y, high_y);
+  axis_bounds(center.x, depth, r, low_x, high_x);
+  axis_bounds(center.y, depth, r, low_y, high_y);
   // Slope on the plane depth = 1, times the projection's scale: normalised device coordinates;
   // then pixels, half a pixel wider on each side (a pixel is shaded at its centre).
   const glm::dvec2 size(grid.image);
