@@ -127,6 +127,22 @@ foreach(chapter IN LISTS chapters)
   endforeach()
 endforeach()
 
+# --- formulas: a chapter's GLSL functions on inputs worked out by hand (chapter.json "formulas") --
+add_executable(formula_check formula_check.cpp)
+target_link_libraries(formula_check PRIVATE shadelab_reference CLI11::CLI11 shadelab_warnings)
+foreach(chapter IN LISTS chapters)
+  set(dir ${SHADELAB_CHAPTERS_DIR}/${chapter})
+  file(READ ${dir}/chapter.json declaration)
+  string(JSON formulas ERROR_VARIABLE no_formulas GET "${declaration}" formulas)
+  if(no_formulas)
+    continue()
+  endif()
+  add_test(NAME formulas/${chapter}
+           COMMAND formula_check --exe $<TARGET_FILE:${chapter}> --chapters-dir ${SHADELAB_CHAPTERS_DIR}
+                   --out ${TEST_OUTPUT}/formulas)
+  set_tests_properties(formulas/${chapter} PROPERTIES LABELS "${chapter};unit;formulas")
+endforeach()
+
 # --- chapter 09: the std140 layout as the driver sees it, against the C++ offsetof values -------
 set(LIGHT_BLOCK ${SHADELAB_CHAPTERS_DIR}/09_light_structs/light_block.glsl)
 set(COMMON_SHADERS ${PROJECT_SOURCE_DIR}/common/shaders)

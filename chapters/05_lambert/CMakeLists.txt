@@ -1,5 +1,4 @@
 shadelab_add_chapter(
   DESCRIPTION "Lambert diffuse: brightness follows the cosine between normal and light, per pixel or per vertex"
-  LESSON lambert.cpp
   SOURCES main.cpp
   USES 04_ambient)

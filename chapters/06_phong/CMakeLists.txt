@@ -1,5 +1,5 @@
 shadelab_add_chapter(
   DESCRIPTION "Phong and Blinn-Phong specular: the highlight that moves with the camera"
-  LESSON phong.cpp material.cpp
+  LESSON material.cpp
   SOURCES main.cpp
   USES 05_lambert)

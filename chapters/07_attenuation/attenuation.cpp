@@ -1,9 +1,9 @@
 #include "07_attenuation/attenuation.hpp"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
-#include "05_lambert/lambert.hpp"
 #include "06_phong/material.hpp"
 
 namespace lesson {
@@ -46,7 +46,7 @@ float classic_attenuation(float d, float linear, float quadratic) {
 
 float range_attenuation(float d, float range) {
   if (range <= 0.0F) return 0.0F;
-  const float falloff = saturate(1.0F - (d * d) / (range * range));
+  const float falloff = std::clamp(1.0F - (d * d) / (range * range), 0.0F, 1.0F);
   return falloff * falloff;
 }
 

@@ -1,5 +1,6 @@
-// Chapter 07's curves on the CPU, the same arithmetic as attenuation.glsl (for the unit tests and
-// the window's plot), and the program options that chapters 07-09 share.
+// Chapter 07's options and parameters, which the chapters that shade with attenuation.glsl share,
+// and its two curves on the CPU for the window's plot (the same arithmetic as attenuation.glsl,
+// whose own formulas are tested in chapter.json's "formulas").
 #pragma once
 
 #include "common/scene/options.hpp"
@@ -8,7 +9,7 @@
 namespace lesson {
 
 // The options of every chapter that shades with attenuation.glsl: the curve, and chapter 06's
-// specular model. Chapters 08 and 09 declare and set them through these, so that they stay one.
+// specular model. Later chapters declare and set them through these, so that they stay one.
 void declare_attenuation_options(shadelab::OptionSet& options);
 // The parameters of a positioned light that attenuation.glsl reads: "range" (optional: without
 // one a light attenuates the classic way), "linear" and "quadratic". Chapter 06's shininess

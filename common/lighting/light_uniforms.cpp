@@ -32,10 +32,6 @@ void set_lights(const shadelab::ShaderProgram& program,
   // [set-lights]
 }
 
-glm::vec3 ambient_term(const glm::vec3& ambient_color, const glm::vec3& surface_color) {
-  return ambient_color * surface_color;
-}
-
 void LitObjects::load(const shadelab::Scene& scene) {
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const shadelab::SceneObject& object = scene.objects[i];

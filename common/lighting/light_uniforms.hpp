@@ -1,5 +1,5 @@
-// The lit chapters (04 on): the view's lights into the uniforms of lights.glsl, and the ambient
-// term itself, so that the unit tests can check the arithmetic the shaders do.
+// The lit chapters (04 on): the view's lights into the uniforms of lights.glsl, and the draw loop
+// they share.
 #pragma once
 
 #include <glm/vec3.hpp>
@@ -22,9 +22,6 @@ inline constexpr int kMaxLights = 16;
 // shadelab::Error for more than kMaxLights lights rather than dropping some silently.
 void set_lights(const shadelab::ShaderProgram& program,
                 const std::vector<shadelab::LightSpec>& lights);
-
-// Phong 1975's ambient term: ambient colour * surface colour (a component-wise product).
-glm::vec3 ambient_term(const glm::vec3& ambient_color, const glm::vec3& surface_color);
 
 // Every lit chapter draws the same way: meshes with smooth normals and chapter 03's normal
 // matrix per object, both computed once in setup; ambient and lights set once per draw.

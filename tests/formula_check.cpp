@@ -1,0 +1,187 @@
+// formula_check: a chapter's GLSL functions evaluated on the GPU on inputs chosen by hand, and
+// compared with answers worked out by hand. The cases live in the chapter's chapter.json under
+// "formulas" (see CONTRIBUTING.md), so the formula tested is the one the chapter's shaders run,
+// not a C++ copy of it:
+//
+//   "formulas": {"include": ["05_lambert/diffuse.glsl"],
+//                "cases": [{"what": "at 60 degrees Lambert gives cos 60 = 0.5",
+//                           "value": "lambert_diffuse(UP, vec3(sin(radians(60.0)), ...), ...)",
+//                           "expect": [0.5, 0.5, 0.5], "tolerance": 1e-6}]}
+//
+// Each case becomes one fragment shader that includes the files and writes `value` (a float, a
+// vec3 or a bool) into one pixel of a float render target; the pixel is read back and compared.
+// `uniforms` sets float, vec3 and int uniforms the included files declare; "glsl" (optional, next
+// to "include") is code every case gets after the includes, such as a step the included files
+// leave to the program (chapter 07's light_factor). A light's parameters
+// come from the chapter itself (its --describe), as in every program of the chapter.
+#include <CLI/CLI.hpp>
+#include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "common/core/error.hpp"
+#include "common/gpu/parameter_uniforms.hpp"
+#include "common/gpu/shader_program.hpp"
+#include "common/gpu/shader_source.hpp"
+#include "common/platform/context.hpp"
+#include "common/platform/gl.hpp"
+#include "common/platform/render_target.hpp"
+#include "reference/chapter_render.hpp"
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+using namespace shadelab;
+
+namespace {
+
+// A triangle that covers the 1x1 target, from gl_VertexID alone (no vertex buffer needed).
+constexpr const char* kVertexShader = R"(#version 330 core
+void main() {
+  vec2 corner = vec2(float((gl_VertexID & 1) << 2) - 1.0, float((gl_VertexID & 2) << 1) - 1.0);
+  gl_Position = vec4(corner, 0.0, 1.0);
+}
+)";
+
+// Names every case may use, so that the inputs read like the comments that explain them.
+constexpr const char* kPrelude = R"(
+const vec3 UP = vec3(0.0, 1.0, 0.0);
+const vec3 WHITE = vec3(1.0);
+vec4 formula_result(float x) { return vec4(x, x, x, 1.0); }
+vec4 formula_result(vec3 v) { return vec4(v, 1.0); }
+vec4 formula_result(bool b) { return vec4(b ? 1.0 : 0.0); }
+out vec4 o_color;
+)";
+
+struct Case {
+  std::string what;
+  std::string value;
+  glm::vec3 expect{0.0F};
+  double tolerance = 1e-6;
+  Json uniforms = Json::object();
+};
+
+fs::path write_text(const fs::path& path, const std::string& text) {
+  fs::create_directories(path.parent_path());
+  std::ofstream(path) << text;
+  return path;
+}
+
+glm::vec3 expected_of(const Json& expect, const std::string& what) {
+  if (expect.is_number()) return glm::vec3(expect.get<float>());
+  if (expect.is_boolean()) return glm::vec3(expect.get<bool>() ? 1.0F : 0.0F);
+  if (expect.is_array() && expect.size() == 3) {
+    return {expect[0].get<float>(), expect[1].get<float>(), expect[2].get<float>()};
+  }
+  throw Error("formula '" + what + "': \"expect\" must be a number, true/false or 3 numbers");
+}
+
+void set_uniforms(const ShaderProgram& program, const Json& uniforms) {
+  for (const auto& [name, value] : uniforms.items()) {
+    if (value.is_array() && value.size() == 3) {
+      program.set(name, glm::vec3(value[0].get<float>(), value[1].get<float>(),
+                                  value[2].get<float>()));
+    } else if (value.is_number_integer()) {
+      program.set(name, value.get<int>());
+    } else {
+      program.set(name, value.get<float>());
+    }
+  }
+}
+
+// Evaluates one case; returns the pixel the shader wrote.
+glm::vec3 evaluate(const Case& formula, const std::vector<std::string>& includes,
+                   const std::string& glsl, const IncludeRules& rules,
+                   const std::vector<std::string>& defines, const fs::path& scratch, int index) {
+  std::string fragment = "#version 330 core\n";
+  for (const std::string& include : includes) fragment += "#include \"" + include + "\"\n";
+  fragment += glsl + "\n";
+  fragment += kPrelude;
+  fragment += "void main() { o_color = formula_result(" + formula.value + "); }\n";
+  const fs::path file = write_text(scratch / ("case_" + std::to_string(index) + ".frag"), fragment);
+  const fs::path vertex_file = write_text(scratch / "cover.vert", kVertexShader);
+  IncludeRules case_rules = rules;
+  case_rules.allowed_roots.push_back(scratch);
+  const ShaderProgram program(load_shader_source(case_rules, vertex_file),
+                              load_shader_source(case_rules, file, defines));
+  set_uniforms(program, formula.uniforms);
+  const RenderTarget target(1, 1);
+  target.bind();
+  glClearColor(0.25F, 0.5F, 0.75F, 1.0F);  // not an answer any case expects
+  glClear(GL_COLOR_BUFFER_BIT);
+  GLuint vertex_array = 0;
+  glGenVertexArrays(1, &vertex_array);  // core profile: a draw needs one bound, even empty
+  glBindVertexArray(vertex_array);
+  program.use();
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDeleteVertexArrays(1, &vertex_array);
+  const glm::vec4 pixel = target.read().at(0, 0);
+  return {pixel.r, pixel.g, pixel.b};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Evaluates a chapter's GLSL formulas on hand-picked inputs"};
+  fs::path exe;
+  fs::path chapters_dir;
+  fs::path out;
+  app.add_option("--exe", exe, "the chapter executable (for its declarations)")->required();
+  app.add_option("--chapters-dir", chapters_dir, "the chapters' folder")->required();
+  app.add_option("--out", out, "a folder for the generated shaders")->required();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const reference::ChapterModel chapter = reference::ask_chapter(exe);
+    const fs::path file = chapters_dir / chapter.name / "chapter.json";
+    std::ifstream in(file);
+    const Json formulas = Json::parse(in).at("formulas");
+    const auto includes = formulas.at("include").get<std::vector<std::string>>();
+    const auto glsl = formulas.value("glsl", std::string());
+    std::vector<Case> cases;
+    for (const Json& item : formulas.at("cases")) {
+      Case formula;
+      formula.what = item.at("what").get<std::string>();
+      formula.value = item.at("value").get<std::string>();
+      formula.expect = expected_of(item.at("expect"), formula.what);
+      formula.tolerance = item.value("tolerance", formula.tolerance);
+      formula.uniforms = item.value("uniforms", Json::object());
+      cases.push_back(std::move(formula));
+    }
+    if (cases.empty()) throw Error(file.string() + ": \"formulas\" has no cases");
+
+    const auto context = make_offscreen_context(Backend::automatic);
+    IncludeRules rules;
+    rules.search_dirs = {chapters_dir / chapter.name, chapters_dir, SHADELAB_COMMON_SHADERS_DIR};
+    rules.allowed_roots = {chapters_dir, SHADELAB_COMMON_SHADERS_DIR};
+    const std::vector<std::string> defines = {"LIGHT_PARAMETERS " +
+                                              glsl_fields(chapter.schema.light)};
+    int failed = 0;
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      const Case& formula = cases[i];
+      const glm::vec3 got =
+          evaluate(formula, includes, glsl, rules, defines, out / chapter.name, static_cast<int>(i));
+      const bool finite = std::isfinite(got.x) && std::isfinite(got.y) && std::isfinite(got.z);
+      const double error = finite ? static_cast<double>(glm::length(got - formula.expect)) : 1e30;
+      const bool pass = error <= formula.tolerance;
+      failed += pass ? 0 : 1;
+      std::cout << (pass ? "ok    " : "FAIL  ") << formula.what << "\n";
+      if (!pass) {
+        std::cout << "      " << formula.value << "\n      = (" << got.x << ", " << got.y << ", "
+                  << got.z << "), expected (" << formula.expect.x << ", " << formula.expect.y
+                  << ", " << formula.expect.z << ") within " << formula.tolerance << "\n";
+      }
+    }
+    std::cout << chapter.name << ": " << cases.size() - static_cast<std::size_t>(failed) << " of "
+              << cases.size() << " formulas as worked out by hand\n";
+    return failed == 0 ? 0 : 1;
+  } catch (const std::exception& error) {
+    std::cerr << "formula_check: " << error.what() << "\n";
+    return 2;
+  }
+}
