@@ -1,7 +1,8 @@
 // image_check: small assertions on images for the tests.
 //   image_check finite IMAGE.pfm          every channel of every pixel is a finite number
-//   image_check region SHOT REFERENCE X   the columns from X on match (the window's scene area,
-//                                         right of its control panel) and the rest is not blank
+//   image_check region SHOT REFERENCE X   SHOT's columns from X on are REFERENCE (the window's
+//                                         scene area, right of its sidebar), and left of X
+//                                         something is drawn (the sidebar)
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -35,17 +36,21 @@ int check_finite(const std::string& path) {
 int check_region(const std::string& shot_path, const std::string& reference_path, int first) {
   const Image shot = read_image(shot_path);
   const Image reference = read_image(reference_path);
-  if (shot.width != reference.width || shot.height != reference.height || first >= shot.width) {
+  if (shot.width != reference.width + first || shot.height != reference.height) {
     std::cout << "the screenshot is " << shot.width << "x" << shot.height << ", expected "
-              << reference.width << "x" << reference.height << "\n";
+              << reference.width + first << "x" << reference.height << " (the render and "
+              << first << " columns of sidebar)\n";
     return kExitFailure;
   }
-  const CompareResult scene =
-      compare_images(columns_from(shot, first), columns_from(reference, first), {});
-  // The panel must have drawn something over the left part: it may not equal the scene there.
-  const CompareResult panel = compare_images(shot, reference, {});
-  std::cout << "scene area: " << scene.summary() << "; whole window: " << panel.summary() << "\n";
-  return scene.passed({}) && panel.off_pixels > 1000 ? kExitSuccess : kExitFailure;
+  const CompareResult scene = compare_images(columns_from(shot, first), reference, {});
+  // The sidebar must have drawn something: its columns may not all be one colour.
+  long varied = 0;
+  for (int y = 0; y < shot.height; ++y) {
+    for (int x = 1; x < first; ++x) varied += shot.at(x, y) != shot.at(x - 1, y) ? 1 : 0;
+  }
+  std::cout << "scene area: " << scene.summary() << "; sidebar: " << varied
+            << " pixels that differ from their left neighbour\n";
+  return scene.passed({}) && varied > 1000 ? kExitSuccess : kExitFailure;
 }
 
 }  // namespace

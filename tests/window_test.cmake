@@ -1,21 +1,23 @@
-# The window path: under Xvfb, run a few frames with the control panel, save a screenshot, and
-# check that right of the panel it shows exactly what the offscreen render shows.
+# The window path: under Xvfb, run a few frames with the sidebar, save a screenshot, and check
+# that right of the sidebar (340 pixels at 100% scale, kPanelWidth) it shows exactly what the
+# offscreen render of the same view at the scene area's size shows: the sidebar covers nothing.
 file(MAKE_DIRECTORY ${OUT})
 set(shot ${OUT}/window.png)
 set(reference ${OUT}/offscreen.png)
 file(REMOVE ${shot})
 execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24"
-                        ${EXE} --size 640x480 --frames 5 --screenshot ${shot}
+                        ${EXE} --size 1280x720 --frames 5 --screenshot ${shot}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
 if(NOT rc EQUAL 0 OR NOT EXISTS ${shot})
   message(FATAL_ERROR "the window run failed (exit ${rc}):\n${out}\n${err}")
 endif()
-execute_process(COMMAND ${EXE} --size 640x480 --render ${reference} RESULT_VARIABLE rc)
+execute_process(COMMAND ${EXE} --size 940x720 --render ${reference} RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "the offscreen reference render failed (exit ${rc})")
 endif()
-# The panel is 300 pixels wide at (8, 8); compare from column 320 on.
-execute_process(COMMAND ${IMAGE_CHECK} region ${shot} ${reference} 320 RESULT_VARIABLE rc)
+execute_process(COMMAND ${IMAGE_CHECK} region ${shot} ${reference} 340 RESULT_VARIABLE rc
+                OUTPUT_VARIABLE checked)
+message(STATUS "${checked}")
 if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "the window does not show the offscreen image right of the panel")
+  message(FATAL_ERROR "the window does not show the offscreen image right of the sidebar: ${checked}")
 endif()

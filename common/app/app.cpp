@@ -3,7 +3,10 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <chrono>
+#include <deque>
+#include <vector>
 #include <fstream>
 #include <imgui.h>
 #include <cstdio>
@@ -55,7 +58,10 @@ void render_offscreen(Pipeline& pipeline, View view, const Settings& settings,
 
 void run_window(Pipeline& pipeline, View view, const Settings& settings) {
   const ChapterInfo& chapter = pipeline.chapter();
-  Window window(settings.width, settings.height, std::string("shadelab: ") + chapter.name);
+  // Without --size: 1280x720, or the screen's work area where that is smaller (Window's 0x0).
+  Window window(settings.size_given ? settings.width : 0,
+                settings.size_given ? settings.height : 0,
+                std::string("shadelab: ") + chapter.name);
   pipeline.setup(std::move(view), shader_override(settings, chapter));
   Scene& scene = pipeline.scene();
   ShaderLibrary& shaders = pipeline.shaders();
@@ -74,10 +80,15 @@ void run_window(Pipeline& pipeline, View view, const Settings& settings) {
     write_png(image, path);
     std::cout << "saved " << fs::absolute(path).string() << "\n";
   };
+  PanelState panel;
+  std::deque<double> frame_times;  // the last render times, ms
   for (int frame = 1; !window.should_close(); ++frame) {
     window.begin_frame();
     if (shaders.reload_changed()) std::cout << "shaders reloaded\n";
-    const glm::ivec2 size = window.framebuffer_size();
+    const glm::ivec2 whole = window.framebuffer_size();
+    // The scene gets the window right of the sidebar (the panel state of the last frame).
+    const int left = std::min(panel_pixels(panel), std::max(whole.x - 1, 0));
+    const glm::ivec2 size(whole.x - left, whole.y);
     if (size.x <= 0 || size.y <= 0) {  // minimised
       window.end_frame();
       continue;
@@ -89,22 +100,36 @@ void run_window(Pipeline& pipeline, View view, const Settings& settings) {
     orbit(camera, -drag.x * 0.01F, -drag.y * 0.01F);
     if (const float wheel = window.wheel(); wheel != 0.0F) zoom(camera, wheel > 0 ? 0.9F : 1.1F);
 
+    const auto started = std::chrono::steady_clock::now();
     pipeline.render(*target, camera);
+    glFinish();  // the render's own time, not the time to queue it
+    const std::chrono::duration<double, std::milli> took =
+        std::chrono::steady_clock::now() - started;
+    frame_times.push_back(took.count());
+    if (frame_times.size() > 30) frame_times.pop_front();
     if (compare) compare->apply(scene, camera, *target, drag == glm::vec2(0.0F));
-    // Show the float image in the window; the blit clamps to the window's 8-bit buffer.
+    // Show the float image beside the panel; the blit clamps to the window's 8-bit buffer.
     glBindFramebuffer(GL_READ_FRAMEBUFFER, target->framebuffer());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    glBlitFramebuffer(0, 0, size.x, size.y, 0, 0, size.x, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glClearColor(0.0F, 0.0F, 0.0F, 1.0F);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBlitFramebuffer(0, 0, size.x, size.y, left, 0, whole.x, whole.y, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glViewport(0, 0, size.x, size.y);
+    glViewport(0, 0, whole.x, whole.y);
 
+    std::vector<double> sorted(frame_times.begin(), frame_times.end());
+    std::sort(sorted.begin(), sorted.end());
+    PanelStatus status;
+    status.chapter = chapter.name;
+    status.backend = backend;
+    status.shader_error = shaders.error();
+    status.frame_ms = sorted[sorted.size() / 2];
+    status.frames_timed = static_cast<int>(sorted.size());
+    status.frame_note = pipeline.frame_note();
+    if (compare) status.extra = [&] { compare->panel(); };
     const PanelRequests requests =
-        draw_control_panel(pipeline.lesson(), pipeline.schema(), scene, shaders.error(), backend);
-    if (compare) {
-      ImGui::Begin("shadelab");  // appends to the panel
-      compare->panel();
-      ImGui::End();
-    }
+        draw_control_panel(pipeline.lesson(), pipeline.schema(), scene, panel, status);
     if (requests.reset_camera) camera = scene.view.camera;
     if (requests.save_view) {
       View shown = scene.view;

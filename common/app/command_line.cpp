@@ -41,7 +41,9 @@ std::optional<Settings> parse_command_line(int argc, char** argv, const std::str
                  "View file (JSON) to render; default: views/default.json");
   app.add_option("--render", settings.render,
                  "Render one frame offscreen to OUT.png (8-bit) or OUT.pfm (float) and exit");
-  app.add_option("--size", size, "Image or window size, WxH")->capture_default_str();
+  const auto* size_option =
+      app.add_option("--size", size, "Image size, WxH (a window's: 1280x720 or the screen's)")
+          ->capture_default_str();
   app.add_option("--shaders", settings.shaders,
                  "Load the chapter's shader files from DIR (missing ones from the chapter)");
   app.add_flag("--exercise", settings.exercise, "Use the shaders of the chapter's exercise/");
@@ -61,6 +63,7 @@ std::optional<Settings> parse_command_line(int argc, char** argv, const std::str
     throw UsageError(std::string(error.what()) + " (see " + name + " --help)");
   }
   parse_size(size, "--size", settings.width, settings.height);
+  settings.size_given = size_option->count() > 0;
   settings.backend = parse_backend(backend);
   if (settings.exercise && !settings.shaders.empty()) {
     throw UsageError("--exercise and --shaders both choose the shader folder: give one");

@@ -14,8 +14,9 @@ constexpr int kMaxImageSide = 8192;  // a 8192x8192 float image is already 1 GiB
 struct Settings {
   std::filesystem::path view;    // --view; empty: the chapter's views/default.json
   std::filesystem::path render;  // --render OUT.png|OUT.pfm: one offscreen frame, then exit
-  int width = 512;               // --size WxH
+  int width = 512;               // --size WxH: the image; in a window, the window
   int height = 512;
+  bool size_given = false;       // without --size a window opens at 1280x720 (or the screen)
   std::filesystem::path shaders;     // --shaders DIR: the chapter's shader files from DIR
   bool exercise = false;             // --exercise: the shaders of the chapter's exercise/ folder
   int frames = 0;                    // --frames N: close the window after N frames

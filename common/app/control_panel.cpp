@@ -11,6 +11,18 @@
 namespace shadelab {
 namespace {
 
+// "blinn_exponent" as a person writes it: "blinn exponent".
+std::string readable(const std::string& key) {
+  std::string text = key;
+  std::replace(text.begin(), text.end(), '_', ' ');
+  return text;
+}
+
+// A declared option or parameter: its readable name on a line of its own (so that a narrow
+// panel never cuts it), the widget across the panel, and its description under it.
+bool labelled_widget(const std::string& label, const OptionSpec& spec, OptionValue& value,
+                     bool describe = true);
+
 // One widget for one option value; returns true when the user changed it.
 bool option_widget(const char* label, const OptionSpec& spec, OptionValue& value) {
   switch (spec.kind) {
@@ -51,8 +63,9 @@ bool option_widget(const char* label, const OptionSpec& spec, OptionValue& value
 }
 
 // The widgets of one object's or light's parameters, as its chapter declared them; `kind` is the
-// light's type, for parameters only some types take. An optional number gets a checkbox.
-void parameter_widgets(Options& parameters, const std::string& kind = {}) {
+// light's type, for parameters only some types take. An optional number gets a checkbox. The
+// descriptions are written out for the first object or light only (then they are tooltips).
+void parameter_widgets(Options& parameters, const std::string& kind, bool describe) {
   const OptionSet* declared = parameters.declared();
   if (declared == nullptr) return;
   for (const OptionSpec& spec : declared->specs()) {
@@ -67,16 +80,31 @@ void parameter_widgets(Options& parameters, const std::string& kind = {}) {
           parameters.erase(spec.name);
         }
       }
-      if (ImGui::IsItemHovered()) ImGui::SetTooltip("give this light a %s", spec.name.c_str());
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", spec.help.c_str());
       ImGui::SameLine();
       if (!given) {
-        ImGui::TextDisabled("%s: none", spec.name.c_str());
+        ImGui::TextDisabled("%s: none", readable(spec.name).c_str());
         continue;
       }
+      ImGui::TextDisabled("(has a %s)", readable(spec.name).c_str());
     }
-    option_widget(spec.name.c_str(), spec, parameters[spec.name]);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", spec.help.c_str());
+    labelled_widget(readable(spec.name), spec, parameters[spec.name], describe);
   }
+}
+
+bool labelled_widget(const std::string& label, const OptionSpec& spec, OptionValue& value,
+                     bool describe) {
+  ImGui::TextUnformatted(label.c_str());
+  ImGui::PushItemWidth(-1.0F);
+  const bool changed = option_widget(("##" + label).c_str(), spec, value);
+  ImGui::PopItemWidth();
+  if (ImGui::IsItemHovered() && !spec.help.empty()) ImGui::SetTooltip("%s", spec.help.c_str());
+  if (describe && !spec.help.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("%s", spec.help.c_str());
+    ImGui::PopStyleColor();
+  }
+  return changed;
 }
 
 void options_section(const OptionSet& declared, View& view) {
@@ -85,16 +113,19 @@ void options_section(const OptionSet& declared, View& view) {
   for (const OptionSpec& spec : declared.specs()) {
     OptionValue& value = view.options[spec.name];
     if (view.split && view.split->option == spec.name) {
-      option_widget((spec.name + " (left)").c_str(), spec, view.split->left);
-      option_widget((spec.name + " (right)").c_str(), spec, view.split->right);
+      labelled_widget(readable(spec.name) + " (left half)", spec, view.split->left);
+      labelled_widget(readable(spec.name) + " (right half)", spec, view.split->right);
     } else {
-      option_widget(spec.name.c_str(), spec, value);
+      labelled_widget(readable(spec.name), spec, value);
     }
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", spec.help.c_str());
   }
   // Any option can be compared: left half with one value, right half with another.
   const char* current = view.split ? view.split->option.c_str() : "(none)";
-  if (ImGui::BeginCombo("side by side", current)) {
+  ImGui::TextUnformatted("side by side (left | right)");
+  ImGui::PushItemWidth(-1.0F);
+  const bool open = ImGui::BeginCombo("##side by side", current);
+  ImGui::PopItemWidth();
+  if (open) {
     if (ImGui::Selectable("(none)", !view.split)) view.split.reset();
     for (const OptionSpec& spec : declared.specs()) {
       if (ImGui::Selectable(spec.name.c_str(), view.split && view.split->option == spec.name)) {
@@ -118,6 +149,7 @@ void lights_section(View& view) {
   for (std::size_t i = 0; i < view.lights.size(); ++i) {
     LightSpec& light = view.lights[i];
     ImGui::PushID(static_cast<int>(i));
+    ImGui::Separator();
     ImGui::Text("light %zu: %s", i, kTypeNames[static_cast<int>(light.type)]);
     ImGui::ColorEdit3("color", glm::value_ptr(light.color));
     ImGui::SliderFloat("intensity", &light.intensity, 0.0F, 4.0F);
@@ -129,19 +161,21 @@ void lights_section(View& view) {
     if (light.type != LightType::directional) {
       ImGui::DragFloat3("position", glm::value_ptr(light.position), 0.05F);
     }
-    parameter_widgets(light.parameters, kTypeNames[static_cast<int>(light.type)]);
+    parameter_widgets(light.parameters, kTypeNames[static_cast<int>(light.type)], i == 0);
     ImGui::PopID();
   }
 }
 
 void objects_section(Scene& scene) {
-  if (!ImGui::CollapsingHeader("Materials")) return;
+  // Open: the material is what a student changes most (a shininess, a roughness).
+  if (!ImGui::CollapsingHeader("Materials", ImGuiTreeNodeFlags_DefaultOpen)) return;
   for (std::size_t i = 0; i < scene.view.objects.size(); ++i) {
     ObjectSpec& spec = scene.view.objects[i];
     ImGui::PushID(static_cast<int>(i) + 1000);
+    ImGui::Separator();
     ImGui::Text("object %zu: %s", i, spec.mesh.c_str());
     ImGui::ColorEdit3("color", glm::value_ptr(spec.color));
-    parameter_widgets(spec.parameters);
+    parameter_widgets(spec.parameters, {}, i == 0);
     ImGui::PopID();
   }
 }
@@ -149,28 +183,56 @@ void objects_section(Scene& scene) {
 }  // namespace
 
 PanelRequests draw_control_panel(Lesson& lesson, const ViewSchema& schema, Scene& scene,
-                                 const std::string& shader_error, const std::string& status) {
+                                 PanelState& state, const PanelStatus& status) {
   PanelRequests requests;
-  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(300, 0), ImGuiCond_FirstUseEver);
-  ImGui::Begin("shadelab");
-  ImGui::TextUnformatted(status.c_str());
-  if (!shader_error.empty()) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const float width = state.open ? kPanelWidth : kCollapsedPanelWidth;
+  // A sidebar the height of the window: the scene renders beside it, never under it.
+  ImGui::SetNextWindowPos(ImVec2(0.0F, 0.0F));
+  ImGui::SetNextWindowSize(ImVec2(width, io.DisplaySize.y));
+  constexpr ImGuiWindowFlags kSidebar = ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoMove |
+                                        ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                        ImGuiWindowFlags_NoSavedSettings;
+  ImGui::Begin("shadelab", nullptr, kSidebar);
+  if (!state.open) {
+    state.open = ImGui::Button(">", ImVec2(-1.0F, 0.0F));
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("show the controls");
+    ImGui::End();
+    return requests;
+  }
+  ImGui::TextUnformatted(status.chapter.c_str());
+  ImGui::SameLine(ImGui::GetContentRegionMax().x - ImGui::GetFrameHeight());
+  if (ImGui::Button("<", ImVec2(ImGui::GetFrameHeight(), 0.0F))) state.open = false;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("hide the controls");
+  // The frame time is the render alone (glFinish included), not the frame-to-frame time, which
+  // the display's refresh rate would cap.
+  ImGui::Text("%.1f ms a frame (median of %d), %zu light%s", status.frame_ms, status.frames_timed,
+              scene.view.lights.size(), scene.view.lights.size() == 1 ? "" : "s");
+  if (!status.frame_note.empty()) ImGui::TextUnformatted(status.frame_note.c_str());
+  if (!status.shader_error.empty()) {
     // A broken edit keeps the last good program on screen; say so, with the compiler's words.
     ImGui::TextColored(ImVec4(1.0F, 0.4F, 0.4F, 1.0F), "Shader error (showing last good):");
-    ImGui::TextWrapped("%s", shader_error.c_str());
+    ImGui::TextWrapped("%s", status.shader_error.c_str());
   }
-  options_section(schema.options, scene.view);
-  lights_section(scene.view);
-  objects_section(scene);
-  lesson.panel(scene);
   requests.reset_camera = ImGui::Button("Reset camera");
   ImGui::SameLine();
   requests.screenshot = ImGui::Button("Screenshot (S)");
   ImGui::SameLine();
   requests.save_view = ImGui::Button("Save view");
+  options_section(schema.options, scene.view);
+  objects_section(scene);
+  lights_section(scene.view);
+  lesson.panel(scene);
+  if (status.extra) status.extra();
+  ImGui::Separator();
+  ImGui::TextDisabled("%s", status.backend.c_str());
   ImGui::End();
   return requests;
+}
+
+int panel_pixels(const PanelState& state) {
+  const float width = state.open ? kPanelWidth : kCollapsedPanelWidth;
+  return static_cast<int>(width * ImGui::GetIO().DisplayFramebufferScale.x + 0.5F);
 }
 
 }  // namespace shadelab

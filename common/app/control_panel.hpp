@@ -1,7 +1,9 @@
-// The window's Dear ImGui panel: the chapter's options (and a side-by-side comparison of one of
-// them), the lights and materials of the view, shader errors, and a few actions.
+// The window's Dear ImGui sidebar: the frame time, the chapter's options (and a side-by-side
+// comparison of one of them), the materials and lights of the view, shader errors, and a few
+// actions. It can be collapsed to a narrow strip; the scene always renders beside it.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -15,7 +17,30 @@ struct PanelRequests {
   bool save_view = false;  // what is on screen, as a view file (for new test cases)
 };
 
+// The sidebar's width in ImGui's units (pixels at 100% scale), open and collapsed. Wide enough
+// for the longest label and a slider beside nothing: labels sit on their own line.
+inline constexpr float kPanelWidth = 340.0F;
+inline constexpr float kCollapsedPanelWidth = 28.0F;
+
+struct PanelState {
+  bool open = true;
+};
+
+// What the panel reports besides the scene.
+struct PanelStatus {
+  std::string chapter;       // "06_phong"
+  std::string backend;       // the renderer, for bug reports (at the bottom)
+  std::string shader_error;  // the last failed reload's log, or empty
+  double frame_ms = 0.0;     // the render's median time over the last frames
+  int frames_timed = 0;
+  std::string frame_note;           // the lesson's (Lesson::frame_note)
+  std::function<void()> extra = {};  // more controls (the exercise's comparison)
+};
+
+// Draws the sidebar and returns what the user asked for. The scene belongs right of
+// panel_pixels() framebuffer pixels.
 PanelRequests draw_control_panel(Lesson& lesson, const ViewSchema& schema, Scene& scene,
-                                 const std::string& shader_error, const std::string& status);
+                                 PanelState& state, const PanelStatus& status);
+int panel_pixels(const PanelState& state);
 
 }  // namespace shadelab

@@ -1,5 +1,7 @@
 #include "common/platform/window.hpp"
 
+#include <algorithm>
+
 // glad first: the GLFW and ImGui backend headers must not pull in a system GL header.
 #include "common/platform/gl.hpp"
 
@@ -41,6 +43,23 @@ Window::Window(int width, int height, const std::string& title) {
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  if (width <= 0 || height <= 0) {
+    // 1280x720 shows the scene at a useful size beside the sidebar; a smaller screen gets its
+    // work area (the screen without task bars), so the window never opens partly off screen.
+    width = 1280;
+    height = 720;
+    if (GLFWmonitor* monitor = glfwGetPrimaryMonitor(); monitor != nullptr) {
+      int x = 0;
+      int y = 0;
+      int w = 0;
+      int h = 0;
+      glfwGetMonitorWorkarea(monitor, &x, &y, &w, &h);
+      if (w > 0 && h > 0) {
+        width = std::min(width, w);
+        height = std::min(height, h);
+      }
+    }
+  }
   window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
   if (window_ == nullptr) {
     const std::string failure = glfw_failure();

@@ -16,7 +16,8 @@ bool display_available();
 
 class Window {
  public:
-  // Throws Error with GLFW's own explanation when no window can be opened.
+  // Throws Error with GLFW's own explanation when no window can be opened. A size of 0x0 is
+  // 1280x720, or the screen's work area where that is smaller.
   Window(int width, int height, const std::string& title);
   Window(const Window&) = delete;
   Window& operator=(const Window&) = delete;
