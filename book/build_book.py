@@ -145,6 +145,24 @@ def resolve_figure(root, chapter, view, where):
     return Figure(chapter, path, f"{chapter}__{stem}.png", where)
 
 
+def split_labels(view_path, where):
+    """For a side-by-side view (one option given two values), a row of two labels to put over
+    the figure's halves, from the view file itself, so that a caption can never name the halves
+    the wrong way round. The renderer draws the seam between them."""
+    try:
+        options = json.loads(view_path.read_text(encoding="utf-8")).get("options", {})
+    except (OSError, ValueError) as error:
+        raise BookError(f"{where}: figure: {view_path.name}: {error}") from error
+    pairs = [(name, value) for name, value in options.items() if isinstance(value, list)]
+    if not pairs:
+        return []
+    name, (left, right) = pairs[0]
+    def label(value):
+        return html.escape(f"{name.replace('_', ' ')}: {json.dumps(value).strip(chr(34))}")
+    return ['<div class="split-labels">'
+            f'<span>{label(left)}</span><span>{label(right)}</span></div>', ""]
+
+
 # --- the mutation table ----------------------------------------------------------------------
 
 
@@ -241,6 +259,7 @@ def expand(root, md, figures, diagrams):
             elif words[0] == "!figure" and len(words) == 4:
                 figure = resolve_figure(root, words[1], words[2], where)
                 figures.setdefault(figure.name, figure)
+                out += split_labels(figure.view, where)
                 out.append(f"![{words[3]}](figures/{figure.name})")
             elif words[0] == "!diagram" and len(words) == 3:
                 if words[1] not in diagrams_module().DIAGRAMS:

@@ -148,6 +148,19 @@ ReferenceImage render_reference(const View& view, const ChapterModel& chapter, i
       out.approximate[i] = model.approximate || (model.flat_normals && curved);
     }
   }
+  // The renderer draws a seam between the halves of a split view; so does the reference.
+  if (view.split) {
+    for (int y = 0; y < height; ++y) {
+      for (int x = 0; x < width; ++x) {
+        if (!on_split_seam(x, width)) continue;
+        const std::size_t i = out.index(x, y);
+        out.color[i] = Vec3(static_cast<double>(kSplitSeamGrey));
+        out.coverage[i] = Coverage::background;
+        out.part[i] = -1;
+        out.approximate[i] = false;
+      }
+    }
+  }
   return out;
 }
 

@@ -56,6 +56,35 @@ void render_offscreen(Pipeline& pipeline, View view, const Settings& settings,
   write_image(target.read(), output);
 }
 
+std::string option_text(const OptionValue& value) {
+  if (const auto* text = std::get_if<std::string>(&value)) return *text;
+  if (const auto* flag = std::get_if<bool>(&value)) return *flag ? "on" : "off";
+  if (const auto* number = std::get_if<double>(&value)) return std::to_string(*number);
+  return "colour";
+}
+
+// Labels over the halves of a side-by-side view ("specular: phong" | "specular: blinn_phong"),
+// for a scene drawn `width` framebuffer pixels wide from column `left`; the renderer has drawn
+// the seam between them.
+void label_split(const Split& split, int left, int width) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const float scale = io.DisplayFramebufferScale.x > 0.0F ? io.DisplayFramebufferScale.x : 1.0F;
+  const float x0 = static_cast<float>(left) / scale;
+  const float half = static_cast<float>(width) / scale / 2.0F;
+  ImDrawList* draw = ImGui::GetForegroundDrawList();
+  const auto label = [&](const OptionValue& value, float centre) {
+    const std::string text = split.option + ": " + option_text(value);
+    const ImVec2 extent = ImGui::CalcTextSize(text.c_str());
+    const ImVec2 at(centre - extent.x / 2.0F, 8.0F);
+    draw->AddRectFilled(ImVec2(at.x - 6.0F, at.y - 3.0F),
+                        ImVec2(at.x + extent.x + 6.0F, at.y + extent.y + 3.0F),
+                        IM_COL32(0, 0, 0, 170), 4.0F);
+    draw->AddText(at, IM_COL32(255, 255, 255, 255), text.c_str());
+  };
+  label(split.left, x0 + half / 2.0F);
+  label(split.right, x0 + half * 1.5F);
+}
+
 void run_window(Pipeline& pipeline, View view, const Settings& settings) {
   const ChapterInfo& chapter = pipeline.chapter();
   // Without --size: 1280x720, or the screen's work area where that is smaller (Window's 0x0).
@@ -117,6 +146,8 @@ void run_window(Pipeline& pipeline, View view, const Settings& settings) {
                       GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, whole.x, whole.y);
+
+    if (scene.view.split) label_split(*scene.view.split, left, size.x);
 
     std::vector<double> sorted(frame_times.begin(), frame_times.end());
     std::sort(sorted.begin(), sorted.end());

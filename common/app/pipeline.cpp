@@ -10,7 +10,7 @@ namespace shadelab {
 namespace {
 
 // Clears `target` and lets the lesson draw the scene from `camera`; for a side-by-side view, once
-// per half (scissored), with the compared option set to each of its two values.
+// per half (scissored), with the compared option set to each of its two values, then the seam.
 // Returns the lesson's note on the frame (the right half's, for a split view).
 std::string draw_frame(Lesson& lesson, const Scene& scene, const Camera& camera,
                        const RenderTarget& target) {
@@ -44,6 +44,10 @@ std::string draw_frame(Lesson& lesson, const Scene& scene, const Camera& camera,
   draw(left);
   glScissor(half, 0, size.x - half, size.y);
   draw(right);
+  // The seam (on_split_seam's two columns), over both halves' edge pixels.
+  glScissor(half - 1, 0, 2, size.y);
+  glClearColor(kSplitSeamGrey, kSplitSeamGrey, kSplitSeamGrey, 1.0F);
+  glClear(GL_COLOR_BUFFER_BIT);
   glDisable(GL_SCISSOR_TEST);
   return note;
 }

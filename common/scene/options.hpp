@@ -111,4 +111,12 @@ struct Split {
   OptionValue right;
 };
 
+// The line between the halves of a split image, drawn by the renderer (and the reference) so
+// that a figure shows where one half ends: the last column of the left half and the first of
+// the right half, light grey (visible on the dark backgrounds and against most surfaces).
+inline constexpr float kSplitSeamGrey = 0.85F;
+[[nodiscard]] inline bool on_split_seam(int x, int width) {
+  return x == width / 2 - 1 || x == width / 2;
+}
+
 }  // namespace shadelab
