@@ -13,7 +13,7 @@ target_link_libraries(golden_check PRIVATE shadelab_common CLI11::CLI11 shadelab
 add_executable(image_check image_check.cpp)
 # These tools' own code is CLI11 parsing and file handling: built without optimisation, as
 # common/app/command_line.cpp is (see there), they compile several times faster.
-set_source_files_properties(golden_check.cpp image_check.cpp reference_check.cpp
+set_source_files_properties(golden_check.cpp image_check.cpp reference_check.cpp formula_check.cpp
                             PROPERTIES COMPILE_OPTIONS -O0)
 target_link_libraries(image_check PRIVATE shadelab_common CLI11::CLI11 shadelab_warnings)
 
