@@ -13,7 +13,7 @@ target_link_libraries(golden_check PRIVATE shadelab_common CLI11::CLI11 shadelab
 add_executable(image_check image_check.cpp)
 # These tools' own code is CLI11 parsing and file handling: built without optimisation, as
 # common/app/command_line.cpp is (see there), they compile several times faster.
-set_source_files_properties(golden_check.cpp image_check.cpp reference_check.cpp
+set_source_files_properties(golden_check.cpp image_check.cpp reference_check.cpp formula_check.cpp
                             PROPERTIES COMPILE_OPTIONS -O0)
 target_link_libraries(image_check PRIVATE shadelab_common CLI11::CLI11 shadelab_warnings)
 
@@ -125,6 +125,22 @@ foreach(chapter IN LISTS chapters)
       set_tests_properties(mismatch/${chapter}/${name} PROPERTIES LABELS "${chapter};mismatch")
     endforeach()
   endforeach()
+endforeach()
+
+# --- formulas: a chapter's GLSL functions on inputs worked out by hand (chapter.json "formulas") --
+add_executable(formula_check formula_check.cpp)
+target_link_libraries(formula_check PRIVATE shadelab_reference CLI11::CLI11 shadelab_warnings)
+foreach(chapter IN LISTS chapters)
+  set(dir ${SHADELAB_CHAPTERS_DIR}/${chapter})
+  file(READ ${dir}/chapter.json declaration)
+  string(JSON formulas ERROR_VARIABLE no_formulas GET "${declaration}" formulas)
+  if(no_formulas)
+    continue()
+  endif()
+  add_test(NAME formulas/${chapter}
+           COMMAND formula_check --exe $<TARGET_FILE:${chapter}> --chapters-dir ${SHADELAB_CHAPTERS_DIR}
+                   --out ${TEST_OUTPUT}/formulas)
+  set_tests_properties(formulas/${chapter} PROPERTIES LABELS "${chapter};unit;formulas")
 endforeach()
 
 # --- chapter 09: the std140 layout as the driver sees it, against the C++ offsetof values -------
