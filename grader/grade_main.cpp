@@ -44,6 +44,27 @@ void write_reports(const grader::Report& report, const fs::path& out, bool show_
   }
 }
 
+// A course export (grader/course_export.py writes course.json at its root) has no solutions:
+// its references are the goldens, and `./shadelab grade` alone grades the released chapters.
+void read_course(const grader::Paths& paths, grader::Request& request,
+                 std::vector<std::string>& released) {
+  const fs::path file = paths.source_dir / "course.json";
+  if (!fs::exists(file)) return;
+  nlohmann::json course;
+  try {
+    std::ifstream in(file);
+    course = nlohmann::json::parse(in);
+    released = course.at("released").get<std::vector<std::string>>();
+    request.students_chapters = course.at("stripped").get<std::vector<std::string>>();
+  } catch (const std::exception& error) {
+    throw shadelab::Error(file.string() + " is not a course description (" + error.what() +
+                          "): export the course again with ./shadelab course export");
+  }
+  if (request.references.empty()) request.goldens = true;
+  // The known mistakes quote solution code: an export has none to compare with.
+  request.hints = false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -105,6 +126,9 @@ int main(int argc, char** argv) {
     if (!request.references.empty()) request.references = fs::absolute(request.references);
     if (!batch.empty()) batch = fs::absolute(batch);
     const std::vector<std::string> known = grader::chapters_with_exercises(paths);
+    std::vector<std::string> released;
+    read_course(paths, request, released);
+    if (chapter_names.empty()) chapter_names = released;
     for (const std::string& name : chapter_names) {
       const std::string chapter = resolve_chapter(name, known);
       // Named twice is graded (and counted) once.

@@ -208,16 +208,20 @@ class Grader {
     // 1. References first, before any student code has run (or a batch's, rendered once), read
     //    into this process's memory; the files stay where no student program can see them.
     fs::path references = request_.references;
-    if (references.empty()) {
+    const bool render_here = references.empty() && !request_.goldens;
+    if (render_here) {
       references = work_.path() / "reference";
       render_references(paths_, views, references, request_.seconds_per_render, request_.backend);
     }
     std::vector<Case> cases;
     for (const View& view : views) {
-      const fs::path file = references / view.chapter / (view.file.stem().string() + ".pfm");
-      cases.push_back({view, shadelab::read_pfm(file), read_description(view.file)});
+      const std::string stem = view.file.stem().string();
+      const fs::path file = request_.goldens && references.empty()
+                                ? view.file.parent_path() / stem
+                                : references / view.chapter / stem;
+      cases.push_back({view, read_reference(file), read_description(view.file)});
     }
-    if (request_.references.empty()) fs::remove_all(references);
+    if (render_here) fs::remove_all(references);
     // 2. A private copy of each chapter's files (the student's folder is never built or written
     //    in), checked, then its C++ compiled on its own, so one broken chapter costs one chapter.
     std::map<std::string, std::string> problems;
@@ -251,6 +255,7 @@ class Grader {
       }
       report.chapters.push_back(std::move(result));
     }
+    if (!request_.students_chapters.empty()) add_dependency_notes(report);
     report.seconds = seconds_since(start);
     return report;
   }
@@ -261,6 +266,43 @@ class Grader {
     Image reference;
     std::string description;
   };
+
+  // In a course export, a failing chapter may fail because an earlier exercise it builds on,
+  // the student's own work there, is wrong: say so, naming that chapter and how it fares.
+  void add_dependency_notes(Report& report) const {
+    const std::vector<std::string>& own = request_.students_chapters;
+    for (ChapterResult& result : report.chapters) {
+      if (result.passed() == static_cast<int>(result.cases.size())) continue;
+      std::vector<std::string> failing;
+      std::vector<std::string> ungraded;
+      for (const std::string& earlier : chapters_built_on(paths_, result.chapter)) {
+        if (std::find(own.begin(), own.end(), earlier) == own.end()) continue;
+        const auto graded = std::find_if(
+            report.chapters.begin(), report.chapters.end(),
+            [&](const ChapterResult& other) { return other.chapter == earlier; });
+        if (graded == report.chapters.end()) {
+          ungraded.push_back(earlier);
+        } else if (graded->passed() < static_cast<int>(graded->cases.size())) {
+          failing.push_back(earlier + " (" + std::to_string(graded->passed()) + " of " +
+                            std::to_string(graded->cases.size()) + " pass)");
+        }
+      }
+      auto joined = [](const std::vector<std::string>& names) {
+        std::string text;
+        for (const std::string& name : names) text += (text.empty() ? "" : ", ") + name;
+        return text;
+      };
+      if (!failing.empty()) {
+        result.note = "this chapter builds on your exercise of " + joined(failing) +
+                      ", which fails its own views: fix that first; until then this chapter's "
+                      "images are wrong even where your code for it is right";
+      } else if (!ungraded.empty()) {
+        result.note = "this chapter builds on your exercise of " + joined(ungraded) +
+                      ", not graded in this run: grade it too (./shadelab grade " +
+                      joined(ungraded) + "); a mistake there shows here";
+      }
+    }
+  }
 
   // A chapter's own checks of a student's files besides the views (NN_name/grader_checks.json):
   // a program of the main build, run in the sandbox, passing when it exits 0.
@@ -749,6 +791,35 @@ std::vector<View> views_to_grade(const Paths& paths, const std::vector<std::stri
     views.insert(views.end(), mine.begin(), mine.end());
   }
   return views;
+}
+
+std::vector<std::string> chapters_built_on(const Paths& paths, const std::string& chapter) {
+  static const std::regex uses(R"(^\s*USES\s+([^)]*))");
+  std::set<std::string> found;
+  std::vector<std::string> todo = {chapter};
+  while (!todo.empty()) {
+    const fs::path file = paths.source_dir / "chapters" / todo.back() / "CMakeLists.txt";
+    todo.pop_back();
+    std::ifstream in(file);
+    for (std::string line; std::getline(in, line);) {
+      std::smatch match;
+      if (!std::regex_search(line, match, uses)) continue;
+      std::istringstream names(match[1].str());
+      for (std::string name; names >> name;) {
+        if (name.size() > 3 && name < chapter && found.insert(name).second) todo.push_back(name);
+      }
+    }
+  }
+  return {found.begin(), found.end()};
+}
+
+Image read_reference(const fs::path& without_extension) {
+  const fs::path pfm = fs::path(without_extension.string() + ".pfm");
+  const fs::path png = fs::path(without_extension.string() + ".png");
+  if (fs::exists(pfm)) return shadelab::read_pfm(pfm);
+  if (fs::exists(png)) return shadelab::read_png(png);
+  throw shadelab::Error("no reference image " + pfm.string() + " or " + png.string() +
+                        " (render the references again, or bless the view's golden)");
 }
 
 void render_references(const Paths& paths, const std::vector<View>& views,

@@ -32,6 +32,12 @@ struct Request {
   std::filesystem::path references;
   std::string backend;  // the chapters' --backend (osmesa, egl): empty, their default
   bool hints = true;    // compare failing views with the chapter's known mistakes
+  // The goldens beside the views (VIEW.png) are the references: a course export has no
+  // solutions to render (grader/course_export.py).
+  bool goldens = false;
+  // In a course export, the chapters whose exercise is the student's own work there: a chapter
+  // that fails says so when it builds on one of them that fails too.
+  std::vector<std::string> students_chapters;
 };
 
 struct CaseResult {
@@ -54,6 +60,7 @@ struct CaseResult {
 struct ChapterResult {
   std::string chapter;
   std::vector<CaseResult> cases;
+  std::string note;  // what else the student should know (an earlier exercise to fix first)
   [[nodiscard]] int passed() const;
   [[nodiscard]] double score() const;  // 0..1, the share of cases passed
 };
@@ -79,6 +86,13 @@ struct View {
 // `hidden_views`/NN_name/. Throws UsageError when `hidden_views` is not laid out that way.
 std::vector<View> views_to_grade(const Paths& paths, const std::vector<std::string>& chapters,
                                  const std::filesystem::path& hidden_views);
+
+// The earlier chapters `chapter` builds on (USES in its CMakeLists.txt, and theirs), in order.
+std::vector<std::string> chapters_built_on(const Paths& paths, const std::string& chapter);
+
+// Reads a reference image: NAME.pfm as the grader renders them, or an 8-bit NAME.png (a
+// golden); throws shadelab::Error naming both when neither is there.
+shadelab::Image read_reference(const std::filesystem::path& without_extension);
 
 // Renders every view with its chapter's solution into `folder`/NN_name/VIEW.pfm; throws
 // shadelab::Error (naming the view and the solution's output) when one cannot be rendered.

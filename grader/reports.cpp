@@ -97,6 +97,7 @@ std::string text_report(const Report& report, bool show_hidden) {
   std::ostringstream out;
   for (const ChapterResult& chapter : report.chapters) {
     out << "chapter " << chapter.chapter << ": " << views_pass(chapter) << "\n";
+    if (!chapter.note.empty()) out << "  note: " << one_line(chapter.note) << "\n";
     for (const CaseResult& c : chapter.cases) {
       out << "  " << (c.passed ? "PASS " : "FAIL ") << c.view << (c.hidden ? " (hidden)" : "")
           << ": " << case_message(c, show_hidden) << "\n";
@@ -170,6 +171,7 @@ Json json_report(const Report& report, bool show_hidden) {
                         {"cases", chapter.cases.size()},
                         {"score", chapter.score()},
                         {"results", cases}});
+    if (!chapter.note.empty()) chapters.back()["note"] = chapter.note;
   }
   return {{"score", report.points()},
           {"max_score", report.chapters.size()},
@@ -312,6 +314,9 @@ std::string html_report(const Report& report, bool show_hidden) {
       << (report.chapters.size() == 1 ? " chapter" : " chapters") << "</h1>\n";
   for (const ChapterResult& chapter : report.chapters) {
     out << "<h2>chapter " << chapter.chapter << ": " << views_pass(chapter) << "</h2>\n";
+    if (!chapter.note.empty()) {
+      out << "<p class=\"hint\">" << xml_escape(one_line(chapter.note)) << "</p>\n";
+    }
     for (const CaseResult& c : chapter.cases) {
       out << "<h3 class=\"" << (c.passed ? "pass" : "fail") << "\">" << (c.passed ? "PASS" : "FAIL")
           << " " << xml_escape(case_name(c)) << "</h3><p>"

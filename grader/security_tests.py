@@ -256,6 +256,16 @@ def attack_hard_link_to_solution(grader, work):
     return checks.done(run)
 
 
+def attack_fifo_as_exercise_file(grader, work):
+    # A FIFO blocks whoever opens it for reading: staging must not open it, and say what it is.
+    def prepare(folder):
+        (folder / "specular.glsl").unlink()
+        os.mkfifo(folder / "specular.glsl")
+    checks, run = graded_attack(grader, work, "06_phong", prepare,
+                                expect_message="not a regular file (a FIFO)")
+    return checks.done(run)
+
+
 def attack_symlinked_chapter_folder(grader, work):
     def prepare(folder):
         shutil.rmtree(folder)

@@ -22,6 +22,17 @@ int chapter_number(const std::string& name) {
   return std::regex_match(name, match, pattern) ? std::stoi(match[1].str()) : -1;
 }
 
+std::string kind_of(const fs::file_status& status) {
+  switch (status.type()) {
+    case fs::file_type::directory: return "a folder";
+    case fs::file_type::fifo: return "a FIFO";
+    case fs::file_type::socket: return "a socket";
+    case fs::file_type::block:
+    case fs::file_type::character: return "a device";
+    default: return "not a file";
+  }
+}
+
 std::string read_bytes(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -96,9 +107,14 @@ std::string stage_exercise(const std::string& chapter, const std::vector<std::st
       return path.string() + " is a symbolic link: hand in the file itself (links are never "
                              "followed)";
     }
-    if (!fs::is_regular_file(status)) {
+    if (!fs::exists(status)) {
       missing += (missing.empty() ? "" : ", ") + path.string();
       continue;
+    }
+    // A FIFO would block the reader, a device or a folder is no source file: none is opened.
+    if (!fs::is_regular_file(status)) {
+      return path.string() + " is not a regular file (" + kind_of(status) +
+             "): hand in the file itself";
     }
     // A hard link reaches a file the student never had (a solution, /etc/shadow) through a
     // name in their folder: the grader would read it with its own rights.
