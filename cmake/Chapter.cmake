@@ -1,5 +1,5 @@
 # shadelab_add_chapter(DESCRIPTION "..." SOURCES main.cpp [LESSON file.cpp...] [USES NN_name...]
-#                      [FRAMEWORK layer...] [EXERCISE file.cpp...])
+#                      [FRAMEWORK layer...] [EXERCISE file.cpp...] [PROBES probe.cpp...])
 #
 # Called from chapters/NN_name/CMakeLists.txt. Creates the executable NN_name (in build/bin) and,
 # the library lesson_NN_name that later chapters build on: the chapter's LESSON C++, or, without
@@ -8,8 +8,12 @@
 # shadelab_lighting, see common/CMakeLists.txt). EXERCISE names the LESSON
 # files a student rewrites (their starters are in exercise/): then NN_name_exercise is built from
 # those instead, against the solutions of the earlier chapters only (see Exercise.cmake).
+# PROBES are programs of their own (each with a main()) that test the lesson's C++ without a
+# window, for the grader's checks (grader_checks.json): built as NN_name_STEM against the
+# solution, and as NN_name_exercise_STEM from the student's files, in the build's probes/.
 function(shadelab_add_chapter)
-  cmake_parse_arguments(ARG "" "DESCRIPTION" "SOURCES;LESSON;USES;FRAMEWORK;EXERCISE" ${ARGN})
+  cmake_parse_arguments(ARG "" "DESCRIPTION" "SOURCES;LESSON;USES;FRAMEWORK;EXERCISE;PROBES"
+                        ${ARGN})
   get_filename_component(name ${CMAKE_CURRENT_SOURCE_DIR} NAME)
   if(NOT name MATCHES "^[0-9][0-9]_[a-z_]+$")
     message(FATAL_ERROR "Chapter folder '${name}' must be named NN_lower_case_name")
@@ -42,13 +46,18 @@ function(shadelab_add_chapter)
                               SOURCES ${ARG_SOURCES} LIBRARIES ${uses})
 
   set_property(GLOBAL APPEND PROPERTY SHADELAB_CHAPTERS ${name})
+  foreach(probe IN LISTS ARG_PROBES)
+    get_filename_component(stem ${probe} NAME_WE)
+    shadelab_probe_executable(${name}_${stem} ${CMAKE_CURRENT_SOURCE_DIR}/${probe} ${uses})
+  endforeach()
 
   if(ARG_EXERCISE)
     list(TRANSFORM ARG_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE sources)
     list(TRANSFORM ARG_LESSON PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE lesson)
+    list(TRANSFORM ARG_PROBES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE probes)
     set(call "shadelab_add_exercise(NAME ${name} DESCRIPTION \"${ARG_DESCRIPTION}\"
   CHAPTER_DIR ${CMAKE_CURRENT_SOURCE_DIR} SOURCES ${sources} LESSON ${lesson}
-  EXERCISE ${ARG_EXERCISE} USES ${ARG_USES})\n")
+  EXERCISE ${ARG_EXERCISE} USES ${ARG_USES} PROBES ${probes})\n")
     # The same call, recorded for the grader's own build of submitted C++ (Exercise.cmake).
     set_property(GLOBAL APPEND_STRING PROPERTY SHADELAB_EXERCISE_CALLS "${call}")
     cmake_language(EVAL CODE "${call}")

@@ -31,9 +31,29 @@ function(shadelab_chapter_executable target name description chapter_dir)
   set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endfunction()
 
+# shadelab_probe_executable(TARGET probe.cpp SOURCES_OR_LIBRARIES...): a chapter's probe (see
+# Chapter.cmake), in the build's probes/ folder, apart from the chapter programs in bin/.
+function(shadelab_probe_executable target probe)
+  get_filename_component(chapter_dir ${probe} DIRECTORY)
+  get_filename_component(chapters_dir ${chapter_dir} DIRECTORY)
+  set(sources ${probe})
+  set(libraries)
+  foreach(item IN LISTS ARGN)
+    if(item MATCHES "[.]cpp$")
+      list(APPEND sources ${item})
+    else()
+      list(APPEND libraries ${item})
+    endif()
+  endforeach()
+  add_executable(${target} ${sources})
+  target_include_directories(${target} PRIVATE ${chapters_dir})
+  target_link_libraries(${target} PRIVATE shadelab_common ${libraries} shadelab_warnings)
+  set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/probes)
+endfunction()
+
 function(shadelab_add_exercise)
-  cmake_parse_arguments(ARG "" "NAME;DESCRIPTION;CHAPTER_DIR" "SOURCES;LESSON;EXERCISE;USES"
-                        ${ARGN})
+  cmake_parse_arguments(ARG "" "NAME;DESCRIPTION;CHAPTER_DIR"
+                        "SOURCES;LESSON;EXERCISE;USES;PROBES" ${ARGN})
   # The grader builds each chapter's exercise on its own (SHADELAB_EXERCISE_ONLY), in a sandbox
   # that shows only that chapter and the ones before it.
   if(SHADELAB_EXERCISE_ONLY AND NOT ARG_NAME STREQUAL SHADELAB_EXERCISE_ONLY)
@@ -65,4 +85,11 @@ function(shadelab_add_exercise)
   endforeach()
   shadelab_chapter_executable(${ARG_NAME}_exercise ${ARG_NAME} "${ARG_DESCRIPTION}"
                               ${ARG_CHAPTER_DIR} SOURCES ${sources} LIBRARIES ${uses})
+  # The probes, built from the same lesson files (the student's where they are the exercise).
+  set(lesson_sources ${sources})
+  list(REMOVE_ITEM lesson_sources ${ARG_SOURCES})
+  foreach(probe IN LISTS ARG_PROBES)
+    get_filename_component(stem ${probe} NAME_WE)
+    shadelab_probe_executable(${ARG_NAME}_exercise_${stem} ${probe} ${lesson_sources} ${uses})
+  endforeach()
 endfunction()

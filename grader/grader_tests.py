@@ -15,6 +15,12 @@
                                         folder laid out as a student repository and a pinned
                                         upstream copy
 
+    grader_tests.py GRADER course       ./shadelab course export --release 04-05: no solution
+                                        line of a stripped exercise anywhere in the export, one
+                                        commit; built and self-graded there with the README's
+                                        command, the starters fail (05 naming 04 as the reason),
+                                        the solutions copied into exercise/ pass
+
 GRADER is the shadelab_grade executable. Each command exits 0 when its checks hold.
 """
 import json
@@ -353,6 +359,130 @@ def test_classroom(grader, work):
         print(f"     {name}: exit {step.returncode}")
     checks.expect(total == 10 * len(exercise_chapters()), f"the total is fixed: {total}")
     checks.expect(points == 20, f"01 and 04 earn their points, nothing else does ({points}/{total})")
+    return checks.done(outputs)
+
+
+def solution_only_lines(chapters):
+    """Per stripped exercise file, the lines of its solution (stripped of spaces, 16 characters
+    or more) that no other file of the repository holds, even within a longer line, but the
+    places the export rewrites (the book's pages, chapter.json's mutations): text that must not
+    reach a student. (A formula's C++ copy, phong.cpp's `halfway` say, is shipped on purpose:
+    book/grading.md says what an export does not hide.)"""
+    files = subprocess.run(["git", "-C", str(ROOT), "ls-files"], capture_output=True, text=True,
+                           check=True).stdout.split()
+    solutions = {f"chapters/{c}/{f}" for c in chapters for f in exercise_files(c)}
+    rewritten = {n for n in files if n.startswith("book/") or n.endswith("chapter.json")}
+    elsewhere = []
+    for name in files:
+        if name in solutions or name in rewritten or not (ROOT / name).is_file():
+            continue
+        try:
+            elsewhere.append((ROOT / name).read_text())
+        except UnicodeDecodeError:
+            continue
+    shipped = "\n".join(elsewhere)
+    return {name: [line.strip() for line in (ROOT / name).read_text().splitlines()
+                   if len(line.strip()) >= 16 and line.strip() not in shipped]
+            for name in sorted(solutions)}
+
+
+def test_course(grader, work):
+    """The course export, end to end: exported, searched for solution text, built and graded
+    with the student README's command, then graded again with the solutions handed in."""
+    checks = Checks()
+    build_dir = Path(grader).resolve().parents[1]
+    # Inside the build folder, so that a shared compiler cache (CCACHE_BASEDIR) serves the
+    # export's build: the same files at the same paths relative to its root.
+    export = build_dir / "test-output" / "course-export"
+    shutil.rmtree(export, ignore_errors=True)
+    export.parent.mkdir(parents=True, exist_ok=True)
+    run = subprocess.run([sys.executable, str(ROOT / "grader/course_export.py"), str(export),
+                          "--source-root", str(ROOT), "--bin", str(build_dir / "bin"),
+                          "--release", "04-05"], capture_output=True, text=True, timeout=900)
+    outputs = run.stdout + run.stderr
+    checks.expect(run.returncode == 0, f"the export is written (exit {run.returncode})")
+    if run.returncode != 0:
+        return checks.done(outputs)
+    course = json.loads((export / "course.json").read_text())
+    checks.expect(course["released"] == ["04_ambient", "05_lambert"] and
+                  course["solved"] == ["01_flat_normals", "02_smooth_normals",
+                                       "03_inverse_transpose"],
+                  f"04-05 released, 01-03 solved: {course['released']}, {course['solved']}")
+    stripped = course["stripped"]
+    # 1. No solution text of a stripped exercise anywhere: sources, book pages and the built
+    #    site, chapter.json, and (one commit, nothing uncommitted) the git history.
+    leaks = []
+    texts = {}
+    for path in export.rglob("*"):
+        if ".git" in path.relative_to(export).parts or path.is_symlink() or not path.is_file():
+            continue
+        try:
+            texts[path] = path.read_text()
+        except UnicodeDecodeError:
+            continue
+    searched = 0
+    for name, lines in solution_only_lines(stripped).items():
+        for line in lines:
+            searched += 1
+            leaks += [f"{p.relative_to(export)}: {line}" for p, t in texts.items() if line in t]
+    checks.expect(searched > 20, f"{searched} solution-only lines searched for")
+    checks.expect(not leaks, "no solution line in the export: " + "; ".join(leaks[:5]))
+    for chapter_name in stripped:
+        for file in exercise_files(chapter_name):
+            link = export / "chapters" / chapter_name / file
+            checks.expect(link.is_symlink() and os.readlink(link) == f"exercise/{file}",
+                          f"chapters/{chapter_name}/{file} links to the student's exercise/{file}")
+        mutations = json.loads((export / "chapters" / chapter_name / "chapter.json")
+                               .read_text())["mutations"]
+        checks.expect(all(m["file"] not in exercise_files(chapter_name) for m in mutations),
+                      f"{chapter_name}: no mutation entry on an exercise file is left")
+    checks.expect((export / "book/site/index.html").is_file(), "the book is prebuilt")
+    checks.expect("!solution" not in (export / "book/05_lambert.md").read_text(),
+                  "book/05_lambert.md has no solution block")
+    git = lambda *a: subprocess.run(["git", "-C", str(export), *a], capture_output=True,
+                                    text=True).stdout.strip()
+    checks.expect(git("rev-list", "--count", "HEAD") == "1" and git("status", "--porcelain") == "",
+                  "a fresh history: one commit, nothing left out of it")
+    # 2. The README's self-check on the starters: built there, the released chapters graded
+    #    against the goldens, every one failing with words that say why.
+    def self_check(*args):
+        run = subprocess.run([str(export / "shadelab"), "grade", *args, "--format", "json"],
+                             capture_output=True, text=True, timeout=1800, cwd=export)
+        try:
+            return run.returncode, json.loads(run.stdout), run.stderr
+        except json.JSONDecodeError:
+            return run.returncode, None, run.stdout + run.stderr
+    code, report, output = self_check()
+    outputs += output
+    checks.expect(code == 1 and report is not None, f"the starters fail the self-check ({code})")
+    if report is None:
+        return checks.done(outputs)
+    graded = [c["chapter"] for c in report["chapters"]]
+    checks.expect(graded == ["04_ambient", "05_lambert"], f"the released chapters: {graded}")
+    for result in report["chapters"]:
+        checks.expect(result["passed"] == 0, f"{result['chapter']}: no starter view passes "
+                                             f"({result['passed']}/{result['cases']})")
+        failing = [r for r in result["results"] if not r["passed"]]
+        checks.expect(all(r.get("explanation") for r in failing),
+                      f"{result['chapter']}: every failing view says what is wrong")
+    note = chapter(report, "05_lambert").get("note", "")
+    checks.expect("04_ambient" in note and "fix that first" in note,
+                  f"05 names the failing exercise 04 as a reason: {note!r}")
+    code, alone, output = self_check("05")
+    note = chapter(alone, "05_lambert").get("note", "") if alone else ""
+    checks.expect("04_ambient" in note and "not graded in this run" in note,
+                  f"05 alone asks for 04 to be graded too: {note!r}")
+    # 3. The solutions handed in (into exercise/, as a student would): everything passes.
+    for chapter_name in course["released"]:
+        for file in exercise_files(chapter_name):
+            shutil.copy(CHAPTERS / chapter_name / file,
+                        export / "chapters" / chapter_name / "exercise" / file)
+    code, report, output = self_check()
+    outputs += output
+    checks.expect(code == 0 and report is not None and report["all_passed"],
+                  f"the solutions pass the self-check ({code})")
+    if checks.failures == []:
+        shutil.rmtree(export, ignore_errors=True)
     return checks.done(outputs)
 
 

@@ -320,8 +320,15 @@ class Grader {
       std::ifstream in(file);
       const nlohmann::json json = nlohmann::json::parse(in);
       for (const auto& item : json.at("checks")) {
+        // A program of the main build, or ({exercise_build}/...) of this submission's own
+        // C++ build: a probe built from the student's files.
+        const std::string program = item.at("program").get<std::string>();
+        const std::string own = "{exercise_build}/";
         Check check{chapter, item.at("name"), item.at("description"),
-                    paths_.binary_dir / item.at("program").get<std::string>(), {}};
+                    program.rfind(own, 0) == 0
+                        ? work_.path() / "build" / chapter / program.substr(own.size())
+                        : paths_.binary_dir / program,
+                    {}};
         for (const auto& argument : item.at("arguments")) {
           std::string text = argument.get<std::string>();
           for (const auto& [key, value] :
@@ -487,7 +494,7 @@ class Grader {
         "cmake -S \"$1\" -B \"$2\" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0 "
         "-DSHADELAB_SOURCE_DIR=\"$3\" -DSHADELAB_BINARY_DIR=\"$4\" "
         "-DSHADELAB_EXERCISE_ROOT=\"$5\" -DSHADELAB_EXERCISE_ONLY=\"$6\" >/dev/null && "
-        "cmake --build \"$2\" --target \"$6_exercise\"";
+        "cmake --build \"$2\"";
     const std::vector<std::string> argv = {"/bin/sh",
                                            "-c",
                                            script,

@@ -147,8 +147,15 @@ shadelab_expect_layout_failure(padding_dropped "float padding<semicolon>" ""
                                "padding exists in C++")
 shadelab_expect_layout_failure(hlsl_order "struct Light {" "struct Light { int hlsl_type<semicolon>"
                                "u_lights[0].direction is at offset 32 in GLSL")
+# The C++ half on its own (the grader's cpp_packing check): the solution's pack_light puts every
+# value where the shader reads it; the starter's must fail, naming a field and its offset.
+add_test(NAME layout/09_light_structs/pack_solution COMMAND 09_light_structs_pack_probe)
+add_test(NAME layout/09_light_structs/pack_starter COMMAND 09_light_structs_exercise_pack_probe)
+set_tests_properties(layout/09_light_structs/pack_starter PROPERTIES
+                     PASS_REGULAR_EXPRESSION "range +28 +-1 +0 +<- differs")
 set_tests_properties(layout/09_light_structs layout/09_light_structs/padding_dropped
-                     layout/09_light_structs/hlsl_order PROPERTIES LABELS "09_light_structs;layout")
+                     layout/09_light_structs/hlsl_order layout/09_light_structs/pack_solution
+                     layout/09_light_structs/pack_starter PROPERTIES LABELS "09_light_structs;layout")
 
 # --- bad input: a clear one-line message and the documented exit code ----------------------------
 include(${CMAKE_CURRENT_SOURCE_DIR}/errors.cmake)

@@ -3,4 +3,5 @@ shadelab_add_chapter(
   LESSON light_buffer.cpp light_culling.cpp
   SOURCES main.cpp
   USES 08_point_and_spot_lights
-  EXERCISE light_buffer.cpp)
+  EXERCISE light_buffer.cpp
+  PROBES pack_probe.cpp)

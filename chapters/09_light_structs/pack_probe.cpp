@@ -1,0 +1,118 @@
+// pack_probe: exercise 09's C++ part graded on its own. It packs three lights with
+// lesson::pack_light (the student's, when the grader builds it from a submission) and reads the
+// bytes back at the std140 offsets the shader's Light struct uses (light_buffer.hpp asserts them;
+// the GLSL side is checked by tests/light_layout_check), so a wrong field is named with its
+// offset whatever the GLSL struct looks like. Exit 0 when every field holds what the shader
+// reads, 1 otherwise, with a table of the fields that differ.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "09_light_structs/light_buffer.hpp"
+
+namespace {
+
+// One 4-byte slot of the struct as the shader reads it: a float or an int at an offset.
+struct Slot {
+  const char* field;
+  std::size_t offset;
+  bool is_int;
+  double expected;
+};
+
+// What the shader must find at every offset for `spec`, written out field by field from the
+// view's meaning (light_block.glsl's comments): a light without a range reads as range < 0.
+std::vector<Slot> expected_slots(const shadelab::LightSpec& spec) {
+  std::vector<Slot> slots;
+  auto vec3 = [&](const char* field, std::size_t offset, const glm::vec3& v) {
+    for (int i = 0; i < 3; ++i) {
+      slots.push_back({field, offset + 4 * static_cast<std::size_t>(i), false, v[i]});
+    }
+  };
+  vec3("direction", 0, spec.direction);
+  slots.push_back({"type", 12, true, static_cast<double>(static_cast<int>(spec.type))});
+  vec3("position", 16, spec.position);
+  slots.push_back({"range", 28, false, spec.range ? static_cast<double>(*spec.range) : -1.0});
+  vec3("color", 32, spec.color);
+  slots.push_back({"intensity", 44, false, spec.intensity});
+  slots.push_back({"linear", 48, false, spec.linear});
+  slots.push_back({"quadratic", 52, false, spec.quadratic});
+  slots.push_back({"spot_falloff", 56, false, spec.spot_falloff});
+  return slots;
+}
+
+double read_slot(const unsigned char* bytes, const Slot& slot) {
+  if (slot.is_int) {
+    std::int32_t value = 0;
+    std::memcpy(&value, bytes + slot.offset, sizeof value);
+    return value;
+  }
+  float value = 0.0F;
+  std::memcpy(&value, bytes + slot.offset, sizeof value);
+  return value;
+}
+
+// Lights whose every field differs from every other field and from 0, so that a value copied
+// into the wrong field, or never copied, shows.
+std::vector<std::pair<const char*, shadelab::LightSpec>> probe_lights() {
+  shadelab::LightSpec point;
+  point.type = shadelab::LightType::point;
+  point.color = {0.9F, 0.6F, 0.3F};
+  point.intensity = 2.5F;
+  point.direction = {0.0F, -0.6F, 0.8F};
+  point.position = {1.25F, 2.5F, -3.75F};
+  point.range = 7.5F;
+  point.linear = 0.125F;
+  point.quadratic = 0.0625F;
+  point.spot_falloff = 12.0F;
+  shadelab::LightSpec spot = point;
+  spot.type = shadelab::LightType::spot;
+  spot.range.reset();
+  spot.position = {-2.0F, 4.5F, 1.5F};
+  spot.spot_falloff = 24.0F;
+  shadelab::LightSpec directional;
+  directional.color = {0.2F, 0.4F, 0.7F};
+  directional.intensity = 0.75F;
+  directional.direction = {0.6F, -0.8F, 0.0F};
+  directional.range = 0.0F;  // range 0 is a valid range: a light that reaches nothing
+  return {{"point light with range 7.5", point},
+          {"spot light without a range", spot},
+          {"directional light with range 0", directional}};
+}
+
+}  // namespace
+
+int main() {
+  int wrong = 0;
+  int checked = 0;
+  std::printf("%-32s %-12s %6s  %-10s %-10s\n", "light", "field", "offset", "expected",
+              "packed");
+  for (const auto& [name, spec] : probe_lights()) {
+    const lesson::Light light = lesson::pack_light(spec);
+    unsigned char bytes[sizeof(lesson::Light)];
+    std::memcpy(bytes, &light, sizeof bytes);
+    for (const Slot& slot : expected_slots(spec)) {
+      ++checked;
+      const double packed = read_slot(bytes, slot);
+      const bool same = slot.is_int ? packed == slot.expected
+                                    : std::fabs(packed - slot.expected) <= 1e-6;
+      if (same) continue;
+      ++wrong;
+      std::printf("%-32s %-12s %6zu  %-10g %-10g <- differs\n", name, slot.field, slot.offset,
+                  slot.expected, packed);
+    }
+  }
+  if (wrong == 0) {
+    std::printf("pack_light: all %d values of 3 lights are where the shader reads them\n",
+                checked);
+    return 0;
+  }
+  std::printf("pack_light: %d of %d values differ from what the shader reads at that offset "
+              "(light_buffer.cpp)\n",
+              wrong, checked);
+  return 1;
+}
