@@ -23,6 +23,7 @@ Exit status: 0 written, 1 a step failed (the message says which), 2 a usage erro
 """
 
 import argparse
+import importlib.util
 import json
 import os
 import re
@@ -97,6 +98,41 @@ def strip_solution_blocks(text):
             inside = False
         elif not inside:
             out.append(line)
+    return "".join(out)
+
+
+def book_module(root):
+    """The instructor's book builder, for its listing functions."""
+    spec = importlib.util.spec_from_file_location("build_book", root / "book" / "build_book.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def inline_listings(text, root, replaced, page):
+    """The page with each `!listing` of a stripped exercise file written out as the code block
+    the book would make. Such a listing shows code the starter has too (the book's build refuses
+    an answer outside a solution block), but its region markers are only in the solution. The
+    line numbers are the starter's, where the region's lines stand together in it."""
+    book = book_module(root)
+    out = []
+    for number, line in enumerate(text.splitlines(keepends=True), 1):
+        words = line.split()
+        if len(words) != 3 or words[0] != "!listing" or words[1] not in replaced:
+            out.append(line)
+            continue
+        try:
+            first, lines = book.read_region(root, words[1], words[2], f"{page}:{number}")
+        except book.BookError as error:
+            raise ExportError(str(error)) from error
+        starter = (root / Path(words[1]).parent / "exercise" / Path(words[1]).name) \
+            .read_text().splitlines()
+        body = [l.strip() for l in lines]
+        for at in range(len(starter) - len(body) + 1):
+            if [l.strip() for l in starter[at:at + len(body)]] == body:
+                first = at + 1
+                break
+        out += [l + "\n" for l in book.listing_block(words[1], first, lines)]
     return "".join(out)
 
 
@@ -229,9 +265,11 @@ def export_course(root, bin_dir, dest, release, with_book):
                 and parts[1] in stripped:
             target.write_text(stripped_chapter_json(source.read_text(),
                                                     exercise_files(root, parts[1])))
-        elif len(parts) == 2 and parts[0] == "book" and parts[1].endswith(".md") \
-                and Path(parts[1]).stem in stripped:
-            target.write_text(strip_solution_blocks(source.read_text()))
+        elif len(parts) == 2 and parts[0] == "book" and parts[1].endswith(".md"):
+            text = source.read_text()
+            if Path(parts[1]).stem in stripped:
+                text = strip_solution_blocks(text)
+            target.write_text(inline_listings(text, root, replaced, name))
         elif len(parts) == 4 and parts[0] == "chapters" and parts[2:] == ("exercise", "README.md") \
                 and parts[1] in stripped:
             target.write_text(exercise_readme(source.read_text(), parts[1],
