@@ -144,6 +144,11 @@ int main(int argc, char** argv) {
       throw shadelab::Error(grader::sandbox_problem());
     }
     if (!batch.empty()) {
+      if (request.goldens) {
+        throw shadelab::UsageError(
+            "--batch in a course export: grade a class in the instructor's repository, which "
+            "has the solutions to render every view (hidden ones too)");
+      }
       if (!request.submission.empty()) {
         throw shadelab::UsageError("--batch and --submission both name what to grade: give one");
       }
