@@ -30,6 +30,7 @@ import re
 import shutil
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 CHAPTER_RE = re.compile(r"^([0-9][0-9])_[a-z0-9_]+$")
@@ -214,15 +215,23 @@ def student_readme(released, solved, stripped, root):
     return "\n".join(lines)
 
 
-def build_book(export, bin_dir):
-    book = export / "book" / "build_book.py"
-    if not book.exists():
+def build_book(root, export, bin_dir):
+    """The export's pages built into export/book/site, in a view of the instructor's tree: the
+    book's diagrams read the solutions (chapter 09's byte map reads light_block.glsl), its
+    figures are drawn by the solution programs, and its pages are the export's (no solution
+    block, listings of exercise files written out)."""
+    if not (export / "book" / "build_book.py").exists():
         return
-    # The figures are drawn by the instructor's solution programs; the listings come from the
-    # export's own files, so they show the starters.
-    run = subprocess.run([sys.executable, str(book), "--source-root", str(export), "--bin",
-                          str(bin_dir), "--out", str(export / "book" / "site")],
-                         capture_output=True, text=True)
+    with tempfile.TemporaryDirectory(prefix="shadelab-course-book-") as work:
+        tree = Path(work)
+        for entry in root.iterdir():
+            if entry.name not in ("book", ".git") and not entry.name.startswith("build"):
+                (tree / entry.name).symlink_to(entry)
+        shutil.copytree(export / "book", tree / "book", symlinks=True)
+        run = subprocess.run([sys.executable, str(tree / "book" / "build_book.py"),
+                              "--source-root", str(tree), "--bin", str(bin_dir),
+                              "--out", str(export / "book" / "site")],
+                             capture_output=True, text=True)
     if run.returncode != 0:
         raise ExportError("the book did not build (export again with --no-book to skip it):\n" +
                           run.stdout + run.stderr)
@@ -292,7 +301,7 @@ def export_course(root, bin_dir, dest, release, with_book):
               "exported_from": commit}
     (dest / "course.json").write_text(json.dumps(course, indent=1) + "\n")
     if with_book:
-        build_book(dest, bin_dir)
+        build_book(root, dest, bin_dir)
     fresh_history(dest, released)
     return released, solved, stripped
 
