@@ -23,8 +23,10 @@
 
 GRADER is the shadelab_grade executable. Each command exits 0 when its checks hold.
 """
+import html
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -420,6 +422,8 @@ def test_course(grader, work):
             texts[path] = path.read_text()
         except UnicodeDecodeError:
             continue
+        if path.suffix == ".html":  # the site's code is highlighted: one tag per token
+            texts[path] = html.unescape(re.sub(r"<[^>]*>", "", texts[path]))
     searched = 0
     for name, lines in solution_only_lines(stripped).items():
         for line in lines:

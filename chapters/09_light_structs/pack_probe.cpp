@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "08_point_and_spot_lights/spot.hpp"
 #include "09_light_structs/light_buffer.hpp"
 
 namespace {
@@ -27,6 +28,7 @@ struct Slot {
 // What the shader must find at every offset for `spec`, written out field by field from the
 // view's meaning (light_block.glsl's comments): a light without a range reads as range < 0.
 std::vector<Slot> expected_slots(const shadelab::LightSpec& spec) {
+  const shadelab::Options& parameters = spec.parameters;
   std::vector<Slot> slots;
   auto vec3 = [&](const char* field, std::size_t offset, const glm::vec3& v) {
     for (int i = 0; i < 3; ++i) {
@@ -36,12 +38,15 @@ std::vector<Slot> expected_slots(const shadelab::LightSpec& spec) {
   vec3("direction", 0, spec.direction);
   slots.push_back({"type", 12, true, static_cast<double>(static_cast<int>(spec.type))});
   vec3("position", 16, spec.position);
-  slots.push_back({"range", 28, false, spec.range ? static_cast<double>(*spec.range) : -1.0});
+  slots.push_back(
+      {"range", 28, false, parameters.has("range") ? parameters.number("range") : -1.0});
   vec3("color", 32, spec.color);
   slots.push_back({"intensity", 44, false, spec.intensity});
-  slots.push_back({"linear", 48, false, spec.linear});
-  slots.push_back({"quadratic", 52, false, spec.quadratic});
-  slots.push_back({"spot_falloff", 56, false, spec.spot_falloff});
+  for (const auto& [field, offset] : {std::pair<const char*, std::size_t>{"linear", 48},
+                                      {"quadratic", 52},
+                                      {"spot_falloff", 56}}) {
+    slots.push_back({field, offset, false, parameters.number(field)});
+  }
   return slots;
 }
 
@@ -59,26 +64,31 @@ double read_slot(const unsigned char* bytes, const Slot& slot) {
 // Lights whose every field differs from every other field and from 0, so that a value copied
 // into the wrong field, or never copied, shows.
 std::vector<std::pair<const char*, shadelab::LightSpec>> probe_lights() {
+  // The parameters chapter 09's lights take: chapter 07's range and classic terms, 08's falloff.
+  shadelab::OptionSet declared;
+  lesson::declare_spot_light(declared);
   shadelab::LightSpec point;
+  point.parameters = shadelab::Options(declared);
   point.type = shadelab::LightType::point;
   point.color = {0.9F, 0.6F, 0.3F};
   point.intensity = 2.5F;
   point.direction = {0.0F, -0.6F, 0.8F};
   point.position = {1.25F, 2.5F, -3.75F};
-  point.range = 7.5F;
-  point.linear = 0.125F;
-  point.quadratic = 0.0625F;
-  point.spot_falloff = 12.0F;
+  point.parameters["range"] = 7.5;
+  point.parameters["linear"] = 0.125;
+  point.parameters["quadratic"] = 0.0625;
+  point.parameters["spot_falloff"] = 12.0;
   shadelab::LightSpec spot = point;
   spot.type = shadelab::LightType::spot;
-  spot.range.reset();
+  spot.parameters.erase("range");
   spot.position = {-2.0F, 4.5F, 1.5F};
-  spot.spot_falloff = 24.0F;
+  spot.parameters["spot_falloff"] = 24.0;
   shadelab::LightSpec directional;
+  directional.parameters = shadelab::Options(declared);
   directional.color = {0.2F, 0.4F, 0.7F};
   directional.intensity = 0.75F;
   directional.direction = {0.6F, -0.8F, 0.0F};
-  directional.range = 0.0F;  // range 0 is a valid range: a light that reaches nothing
+  directional.parameters["range"] = 0.0;  // a valid range: a light that reaches nothing
   return {{"point light with range 7.5", point},
           {"spot light without a range", spot},
           {"directional light with range 0", directional}};
