@@ -464,8 +464,10 @@ def test_course(grader, work):
     graded = [c["chapter"] for c in report["chapters"]]
     checks.expect(graded == ["04_ambient", "05_lambert"], f"the released chapters: {graded}")
     for result in report["chapters"]:
-        checks.expect(result["passed"] == 0, f"{result['chapter']}: no starter view passes "
-                                             f"({result['passed']}/{result['cases']})")
+        # Some views pass with a starter (04's views without ambient light): the chapter fails.
+        checks.expect(result["passed"] < result["cases"], f"{result['chapter']}: the starter "
+                                                          f"fails ({result['passed']}/"
+                                                          f"{result['cases']} pass)")
         failing = [r for r in result["results"] if not r["passed"]]
         checks.expect(all(r.get("explanation") for r in failing),
                       f"{result['chapter']}: every failing view says what is wrong")

@@ -234,7 +234,7 @@ class Grader {
     // 3. The submission's renders, each in a sandbox of its own.
     Report report;
     for (const std::string& chapter : chapters) {
-      ChapterResult result{chapter, {}};
+      ChapterResult result{chapter, {}, {}};
       for (const Case& c : cases) {
         if (c.view.chapter != chapter) continue;
         if (!problems[chapter].empty()) {
