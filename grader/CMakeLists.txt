@@ -11,7 +11,7 @@ set_target_properties(shadelab_grade PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE
 # Tests of the grader (label grader; slow, since they compile submissions: not in the default
 # test preset, run by ./shadelab test grader and by CI).
 foreach(check solutions starters failures empty isolation mutations batch gradescope classroom
-              course)
+              halves09 course)
   add_test(NAME grader/${check}
            COMMAND ${SHADELAB_GLAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/grader_tests.py
                    $<TARGET_FILE:shadelab_grade> ${check})

@@ -15,6 +15,8 @@
                                         folder laid out as a student repository and a pinned
                                         upstream copy
 
+    grader_tests.py GRADER halves09     exercise 09 with only its C++ or only its GLSL done: each
+                                        half passes its own check, the other names the field
     grader_tests.py GRADER course       ./shadelab course export --release 04-05: no solution
                                         line of a stripped exercise anywhere in the export, one
                                         commit; built and self-graded there with the README's
@@ -319,6 +321,26 @@ def test_isolation(grader, work):
     checks.expect(text.startswith("no grade: grading failed"), f"the old report is replaced: {text[:80]}")
     checks.expect(not (work / "only05/report.html").exists(), "no stale HTML report is left")
     return checks.done(output)
+
+
+def test_halves09(grader, work):
+    """Exercise 09's GLSL struct and C++ packing, each done without the other: each half earns
+    its own check, and the other one's names a field and its offset."""
+    checks = Checks()
+    outputs = ""
+    for done, starter, passes, fails, named in (
+            ("light_buffer.cpp", "light_block.glsl", "cpp_packing", "struct_layout", "offset"),
+            ("light_block.glsl", "light_buffer.cpp", "struct_layout", "cpp_packing", "range")):
+        sub = solution_submission(work / done, ["09_light_structs"])
+        shutil.copy(CHAPTERS / "09_light_structs/exercise" / starter, sub / "09_light_structs")
+        code, report, output = grade(grader, "09", "--submission", sub, out=work / f"out-{done}")
+        outputs += output
+        results = {r["view"]: r for r in chapter(report, "09_light_structs")["results"]}
+        checks.expect(results[passes]["passed"], f"only {done} done: {passes} passes")
+        checks.expect(not results[fails]["passed"] and named in results[fails].get("details", ""),
+                      f"only {done} done: {fails} fails, naming a {named}: "
+                      f"{results[fails].get('details', '')[:200]!r}")
+    return checks.done(outputs)
 
 
 def test_classroom(grader, work):
