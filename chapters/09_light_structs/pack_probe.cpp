@@ -39,7 +39,7 @@ std::vector<Slot> expected_slots(const shadelab::LightSpec& spec) {
   slots.push_back({"type", 12, true, static_cast<double>(static_cast<int>(spec.type))});
   vec3("position", 16, spec.position);
   slots.push_back(
-      {"range", 28, false, parameters.has("range") ? parameters.number("range") : -1.0});
+      {"range", 28, false, parameters.has("range") ? parameters.number("range") : -1.0F});
   vec3("color", 32, spec.color);
   slots.push_back({"intensity", 44, false, spec.intensity});
   for (const auto& [field, offset] : {std::pair<const char*, std::size_t>{"linear", 48},
