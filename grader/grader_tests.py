@@ -390,8 +390,8 @@ def solution_only_lines(chapters):
     """Per stripped exercise file, the lines of its solution (stripped of spaces, 16 characters
     or more) that no other file of the repository holds, even within a longer line, but the
     places the export rewrites (the book's pages, chapter.json's mutations): text that must not
-    reach a student. (A formula's C++ copy, phong.cpp's `halfway` say, is shipped on purpose:
-    book/grading.md says what an export does not hide.)"""
+    reach a student. (A line shipped elsewhere too, as given code, is not the answer; what an
+    export does not hide, the maths in C++, book/grading.md says.)"""
     files = subprocess.run(["git", "-C", str(ROOT), "ls-files"], capture_output=True, text=True,
                            check=True).stdout.split()
     solutions = {f"chapters/{c}/{f}" for c in chapters for f in exercise_files(c)}
