@@ -3,7 +3,10 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <chrono>
+#include <deque>
+#include <vector>
 #include <fstream>
 #include <imgui.h>
 #include <cstdio>
@@ -53,9 +56,41 @@ void render_offscreen(Pipeline& pipeline, View view, const Settings& settings,
   write_image(target.read(), output);
 }
 
+std::string option_text(const OptionValue& value) {
+  if (const auto* text = std::get_if<std::string>(&value)) return *text;
+  if (const auto* flag = std::get_if<bool>(&value)) return *flag ? "on" : "off";
+  if (const auto* number = std::get_if<double>(&value)) return std::to_string(*number);
+  return "colour";
+}
+
+// Labels over the halves of a side-by-side view ("specular: phong" | "specular: blinn_phong"),
+// for a scene drawn `width` framebuffer pixels wide from column `left`; the renderer has drawn
+// the seam between them.
+void label_split(const Split& split, int left, int width) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const float scale = io.DisplayFramebufferScale.x > 0.0F ? io.DisplayFramebufferScale.x : 1.0F;
+  const float x0 = static_cast<float>(left) / scale;
+  const float half = static_cast<float>(width) / scale / 2.0F;
+  ImDrawList* draw = ImGui::GetForegroundDrawList();
+  const auto label = [&](const OptionValue& value, float centre) {
+    const std::string text = split.option + ": " + option_text(value);
+    const ImVec2 extent = ImGui::CalcTextSize(text.c_str());
+    const ImVec2 at(centre - extent.x / 2.0F, 8.0F);
+    draw->AddRectFilled(ImVec2(at.x - 6.0F, at.y - 3.0F),
+                        ImVec2(at.x + extent.x + 6.0F, at.y + extent.y + 3.0F),
+                        IM_COL32(0, 0, 0, 170), 4.0F);
+    draw->AddText(at, IM_COL32(255, 255, 255, 255), text.c_str());
+  };
+  label(split.left, x0 + half / 2.0F);
+  label(split.right, x0 + half * 1.5F);
+}
+
 void run_window(Pipeline& pipeline, View view, const Settings& settings) {
   const ChapterInfo& chapter = pipeline.chapter();
-  Window window(settings.width, settings.height, std::string("shadelab: ") + chapter.name);
+  // Without --size: 1280x720, or the screen's work area where that is smaller (Window's 0x0).
+  Window window(settings.size_given ? settings.width : 0,
+                settings.size_given ? settings.height : 0,
+                std::string("shadelab: ") + chapter.name);
   pipeline.setup(std::move(view), shader_override(settings, chapter));
   Scene& scene = pipeline.scene();
   ShaderLibrary& shaders = pipeline.shaders();
@@ -74,10 +109,15 @@ void run_window(Pipeline& pipeline, View view, const Settings& settings) {
     write_png(image, path);
     std::cout << "saved " << fs::absolute(path).string() << "\n";
   };
+  PanelState panel;
+  std::deque<double> frame_times;  // the last render times, ms
   for (int frame = 1; !window.should_close(); ++frame) {
     window.begin_frame();
     if (shaders.reload_changed()) std::cout << "shaders reloaded\n";
-    const glm::ivec2 size = window.framebuffer_size();
+    const glm::ivec2 whole = window.framebuffer_size();
+    // The scene gets the window right of the sidebar (the panel state of the last frame).
+    const int left = std::min(panel_pixels(panel), std::max(whole.x - 1, 0));
+    const glm::ivec2 size(whole.x - left, whole.y);
     if (size.x <= 0 || size.y <= 0) {  // minimised
       window.end_frame();
       continue;
@@ -89,22 +129,38 @@ void run_window(Pipeline& pipeline, View view, const Settings& settings) {
     orbit(camera, -drag.x * 0.01F, -drag.y * 0.01F);
     if (const float wheel = window.wheel(); wheel != 0.0F) zoom(camera, wheel > 0 ? 0.9F : 1.1F);
 
+    const auto started = std::chrono::steady_clock::now();
     pipeline.render(*target, camera);
+    glFinish();  // the render's own time, not the time to queue it
+    const std::chrono::duration<double, std::milli> took =
+        std::chrono::steady_clock::now() - started;
+    frame_times.push_back(took.count());
+    if (frame_times.size() > 30) frame_times.pop_front();
     if (compare) compare->apply(scene, camera, *target, drag == glm::vec2(0.0F));
-    // Show the float image in the window; the blit clamps to the window's 8-bit buffer.
+    // Show the float image beside the panel; the blit clamps to the window's 8-bit buffer.
     glBindFramebuffer(GL_READ_FRAMEBUFFER, target->framebuffer());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    glBlitFramebuffer(0, 0, size.x, size.y, 0, 0, size.x, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glClearColor(0.0F, 0.0F, 0.0F, 1.0F);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBlitFramebuffer(0, 0, size.x, size.y, left, 0, whole.x, whole.y, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glViewport(0, 0, size.x, size.y);
+    glViewport(0, 0, whole.x, whole.y);
 
+    if (scene.view.split) label_split(*scene.view.split, left, size.x);
+
+    std::vector<double> sorted(frame_times.begin(), frame_times.end());
+    std::sort(sorted.begin(), sorted.end());
+    PanelStatus status;
+    status.chapter = chapter.name;
+    status.backend = backend;
+    status.shader_error = shaders.error();
+    status.frame_ms = sorted[sorted.size() / 2];
+    status.frames_timed = static_cast<int>(sorted.size());
+    status.frame_note = pipeline.frame_note();
+    if (compare) status.extra = [&] { compare->panel(); };
     const PanelRequests requests =
-        draw_control_panel(pipeline.lesson(), pipeline.schema(), scene, shaders.error(), backend);
-    if (compare) {
-      ImGui::Begin("shadelab");  // appends to the panel
-      compare->panel();
-      ImGui::End();
-    }
+        draw_control_panel(pipeline.lesson(), pipeline.schema(), scene, panel, status);
     if (requests.reset_camera) camera = scene.view.camera;
     if (requests.save_view) {
       View shown = scene.view;
