@@ -22,7 +22,7 @@ struct Slot {
   const char* field;
   std::size_t offset;
   bool is_int;
-  double expected;
+  float expected;  // an int slot holds a small whole number, exact in a float
 };
 
 // What the shader must find at every offset for `spec`, written out field by field from the
@@ -36,7 +36,7 @@ std::vector<Slot> expected_slots(const shadelab::LightSpec& spec) {
     }
   };
   vec3("direction", 0, spec.direction);
-  slots.push_back({"type", 12, true, static_cast<double>(static_cast<int>(spec.type))});
+  slots.push_back({"type", 12, true, static_cast<float>(static_cast<int>(spec.type))});
   vec3("position", 16, spec.position);
   slots.push_back(
       {"range", 28, false, parameters.has("range") ? parameters.number("range") : -1.0F});
@@ -50,11 +50,11 @@ std::vector<Slot> expected_slots(const shadelab::LightSpec& spec) {
   return slots;
 }
 
-double read_slot(const unsigned char* bytes, const Slot& slot) {
+float read_slot(const unsigned char* bytes, const Slot& slot) {
   if (slot.is_int) {
     std::int32_t value = 0;
     std::memcpy(&value, bytes + slot.offset, sizeof value);
-    return value;
+    return static_cast<float>(value);
   }
   float value = 0.0F;
   std::memcpy(&value, bytes + slot.offset, sizeof value);
@@ -107,13 +107,13 @@ int main() {
     std::memcpy(bytes, &light, sizeof bytes);
     for (const Slot& slot : expected_slots(spec)) {
       ++checked;
-      const double packed = read_slot(bytes, slot);
+      const float packed = read_slot(bytes, slot);
       const bool same = slot.is_int ? packed == slot.expected
-                                    : std::fabs(packed - slot.expected) <= 1e-6;
+                                    : std::fabs(packed - slot.expected) <= 1e-6F;
       if (same) continue;
       ++wrong;
       std::printf("%-32s %-12s %6zu  %-10g %-10g <- differs\n", name, slot.field, slot.offset,
-                  slot.expected, packed);
+                  static_cast<double>(slot.expected), static_cast<double>(packed));
     }
   }
   if (wrong == 0) {
