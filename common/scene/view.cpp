@@ -21,7 +21,6 @@ namespace fs = std::filesystem;
 
 // Generous bounds that keep every value finite and far from float overflow in the shaders.
 constexpr double kMaxCoordinate = 1e7;
-constexpr double kMaxExponent = 1e5;
 
 std::string type_name(const Json& value) {
   if (value.is_number()) return "a number";
