@@ -16,7 +16,7 @@ add_library(shadelab_common STATIC
   scene/transform.cpp scene/camera.cpp
   scene/options.cpp scene/view.cpp scene/scene.cpp scene/frame.hpp
   gpu/shader_source.cpp gpu/shader_program.cpp gpu/shader_library.cpp gpu/gpu_mesh.cpp
-  gpu/draw_objects.cpp
+  gpu/draw_objects.cpp gpu/texture.cpp
   app/chapter_description.cpp app/command_line.cpp app/control_panel.cpp
   app/solution_compare.cpp app/app.cpp
   app/lesson_registry.cpp app/pipeline.cpp
@@ -28,7 +28,8 @@ target_link_libraries(shadelab_common
   PRIVATE shadelab_warnings imgui_core glfw PkgConfig::OSMesa OpenGL::EGL PkgConfig::Stb
           tinyobjloader::tinyobjloader CLI11::CLI11)
 target_compile_definitions(shadelab_common PUBLIC
-  SHADELAB_COMMON_SHADERS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/shaders")
+  SHADELAB_COMMON_SHADERS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/shaders"
+  SHADELAB_TEXTURES_DIR="${PROJECT_SOURCE_DIR}/assets/textures")
 # The ImGui OpenGL3 backend is Debian's source, compiled against glad instead of its own loader.
 set_source_files_properties(${IMGUI_OPENGL3_BACKEND} PROPERTIES
   COMPILE_DEFINITIONS IMGUI_IMPL_OPENGL_LOADER_CUSTOM

@@ -232,3 +232,9 @@ add_test(NAME framework/undeclared_equations
          COMMAND ${SHADELAB_GLAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/new_chapter_check.py undeclared
                  --source-root ${PROJECT_SOURCE_DIR})
 set_tests_properties(framework/undeclared_equations PROPERTIES LABELS "framework")
+
+# --- the committed textures are what their generator makes (assets/textures/README.md) ----------
+add_test(NAME framework/textures
+         COMMAND ${SHADELAB_GLAD_PYTHON} ${PROJECT_SOURCE_DIR}/assets/textures/make_textures.py
+                 --check)
+set_tests_properties(framework/textures PROPERTIES LABELS "framework")

@@ -1,0 +1,31 @@
+// Chapter 11: the sRGB transfer functions of IEC 61966-2-1 (1999), exactly: a straight segment
+// near black and a 2.4 power above it, joined where the two meet with matching slope (the
+// constants 0.04045 and 0.0031308 are the same join seen from each side). A plain pow(c, 2.2) is
+// close in the mid-tones but wrong near black, where the straight segment keeps the slope finite.
+// Chapter 12 includes this file for its output.
+
+// [srgb-decode]
+// From an encoded value (what an sRGB image file or display holds) to linear light, per channel.
+float srgb_decode(float encoded) {
+  return encoded <= 0.04045 ? encoded / 12.92 : pow((encoded + 0.055) / 1.055, 2.4);
+}
+// [srgb-decode]
+
+// [srgb-encode]
+// From linear light back to an encoded value, the inverse of srgb_decode. Linear values are
+// clamped to [0, 1] first: the curve is not defined below 0 (pow of a negative base), and a
+// display cannot show more than 1. clamp() also turns a NaN into 0 here, so chapters that check
+// for NaN look at the linear value before encoding.
+float srgb_encode(float linear) {
+  float c = clamp(linear, 0.0, 1.0);
+  return c <= 0.0031308 ? c * 12.92 : 1.055 * pow(c, 1.0 / 2.4) - 0.055;
+}
+// [srgb-encode]
+
+vec3 srgb_decode(vec3 encoded) {
+  return vec3(srgb_decode(encoded.r), srgb_decode(encoded.g), srgb_decode(encoded.b));
+}
+
+vec3 srgb_encode(vec3 linear) {
+  return vec3(srgb_encode(linear.r), srgb_encode(linear.g), srgb_encode(linear.b));
+}
