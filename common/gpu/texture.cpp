@@ -75,6 +75,7 @@ Texture::Texture(const TextureImage& image, ColorSpace color_space)
   glGenTextures(1, &id_);
   glBindTexture(GL_TEXTURE_2D, id_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  // [texture-upload]
   // GL_SRGB8_ALPHA8: the sampler applies the sRGB decode to each texel BEFORE filtering, so
   // bilinear and mip averages are taken over linear values (decoding an already filtered value
   // would average encoded numbers, which is the gamma mistake itself).
@@ -88,6 +89,7 @@ Texture::Texture(const TextureImage& image, ColorSpace color_space)
   } else {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
   }
+  // [texture-upload]
   glBindTexture(GL_TEXTURE_2D, 0);
 }
 
@@ -117,6 +119,7 @@ void Texture::bind(int unit, TextureFilter filter) const {
     throw Error("texture '" + name_ + "' has no mip levels (its sides are not powers of two), " +
                 "so it cannot be sampled trilinear: use the nearest or linear filter");
   }
+  // [texture-filter]
   glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
   glBindTexture(GL_TEXTURE_2D, id_);
   const GLint magnify = filter == TextureFilter::nearest ? GL_NEAREST : GL_LINEAR;
@@ -124,6 +127,7 @@ void Texture::bind(int unit, TextureFilter filter) const {
   if (filter == TextureFilter::trilinear) minify = GL_LINEAR_MIPMAP_LINEAR;
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, magnify);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, minify);
+  // [texture-filter]
 }
 
 TextureFilter texture_filter(const std::string& name) {
