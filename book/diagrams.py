@@ -12,6 +12,7 @@ std140 layout of the GLSL struct, so the picture cannot show a layout the code d
     normal_scale     a normal under a non-uniform scale: M n against (M^-1)^T n (chapter 03)
     attenuation      the classic and the range-based attenuation curves (chapter 07)
     spot_cone        a spot light's cone and its falloff curves (chapter 08)
+    srgb_curves      the sRGB decode and encode curves against gamma 2.2 and the identity (chapter 11)
     std140_light     the std140 layout of chapter 09's Light as a byte map
     std140_hlsl_order  the same for the exercise starter's HLSL order (after the exercise: it
                      answers the exercise's question)
@@ -376,6 +377,45 @@ def spot_cone(_root):
     return svg.render()
 
 
+
+# --- chapter 11: the sRGB transfer curves -----------------------------------------------------
+
+
+def srgb_decode(c):
+    """IEC 61966-2-1's decode, as chapters/11_textures_and_gamma/srgb.glsl writes it."""
+    return c / 12.92 if c <= 0.04045 else ((c + 0.055) / 1.055) ** 2.4
+
+
+def srgb_encode(linear):
+    c = min(max(linear, 0.0), 1.0)
+    return 12.92 * c if c <= 0.0031308 else 1.055 * c ** (1 / 2.4) - 0.055
+
+
+def srgb_curves(_root):
+    svg = Svg(640, 380)
+    x0, y0, w, h = 80, 310, 520, 230
+
+    def at(x, y):
+        return (x0 + w * x, y0 - h * y)
+
+    plot_frame(svg, x0, y0, w, h, 1.0, [0, 0.25, 0.5, 0.75, 1], "input value", "output")
+    samples = [k / 400 for k in range(401)]
+    svg.polyline([at(x, x) for x in samples], GRID, 2, "5 4")
+    svg.polyline([at(x, srgb_decode(x)) for x in samples], COLORS["N"], 2.5)
+    svg.polyline([at(x, srgb_encode(x)) for x in samples], COLORS["L"], 2.5)
+    svg.polyline([at(x, x ** 2.2) for x in samples], MUTED, 1.2, "2 3")
+    mid = srgb_decode(128 / 255)
+    for x, y, label in ((128 / 255, mid, f"decode(128/255) = {mid:.3f}"),
+                        (0.5, srgb_encode(0.5), f"encode(0.5) = {srgb_encode(0.5):.3f}")):
+        px, py = at(x, y)
+        svg.add(f'<circle cx="{px:.1f}" cy="{py:.1f}" r="4" fill="{INK}"/>')
+        svg.text(px + 8, py + 16 if y < 0.5 else py - 8, label, 13, INK, "start")
+    svg.text(x0, 28, "decode: linear segment c / 12.92 up to 0.04045, then ((c + 0.055) / 1.055)^2.4",
+             14, COLORS["N"], "start")
+    svg.text(x0, 50, "encode: its inverse; dotted grey: x^2.2; dashed: the identity (no curve)",
+             14, COLORS["L"], "start")
+    return svg.render()
+
 # --- chapter 09: std140 --------------------------------------------------------------------------
 
 STD140 = {"int": (4, 4), "float": (4, 4), "uint": (4, 4), "bool": (4, 4),
@@ -485,7 +525,7 @@ def std140_hlsl_order(root):
 
 DIAGRAMS = {"vectors": vectors, "half_angle": half_angle, "normal_scale": normal_scale,
             "attenuation": attenuation, "spot_cone": spot_cone, "std140_light": std140_light,
-            "std140_hlsl_order": std140_hlsl_order}
+            "std140_hlsl_order": std140_hlsl_order, "srgb_curves": srgb_curves}
 
 
 def main():

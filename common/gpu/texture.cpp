@@ -1,13 +1,11 @@
 #include "common/gpu/texture.hpp"
 
-#include <stb/stb_image.h>
-
 #include <cstring>
-#include <memory>
 #include <system_error>
 #include <utility>
 
 #include "common/core/error.hpp"
+#include "common/core/image.hpp"
 
 namespace shadelab {
 namespace {
@@ -30,20 +28,20 @@ std::filesystem::path texture_path(const std::string& name) {
 }
 
 TextureImage read_texture_image(const std::filesystem::path& path, bool mipmapped) {
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error)) {
+  std::error_code status;
+  if (!std::filesystem::is_regular_file(path, status)) {
     throw Error("texture '" + path.string() + "': no such file. The project's textures are in " +
                 textures_directory().string() + " (its README lists them and how to make them)");
   }
-  int width = 0;
-  int height = 0;
-  int channels = 0;
-  const std::unique_ptr<unsigned char, void (*)(void*)> data(
-      stbi_load(path.c_str(), &width, &height, &channels, 4), stbi_image_free);
-  if (!data) {
-    throw Error("texture '" + path.string() + "': cannot read it as an image (" +
-                stbi_failure_reason() + "); save it as an 8-bit PNG");
+  Image file;
+  try {
+    file = read_png(path);
+  } catch (const Error& error) {
+    throw Error("texture '" + path.string() + "': not an image stb_image can read (" +
+                error.what() + "); save it as an 8-bit PNG");
   }
+  const int width = file.width;
+  const int height = file.height;
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
   if (width > kMaxTextureSide || height > kMaxTextureSide) {
     throw Error("texture '" + path.string() + "' is " + size + " texels; the largest side allowed " +
@@ -55,9 +53,12 @@ TextureImage read_texture_image(const std::filesystem::path& path, bool mipmappe
                 "it to " + std::to_string(next_power_of_two(width)) + "x" +
                 std::to_string(next_power_of_two(height)));
   }
+  // read_png gives byte / 255 in float, so rounding recovers each byte exactly.
   TextureImage image{path, width, height, {}};
-  image.texels.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
-  std::memcpy(image.texels.data(), data.get(), image.texels.size());
+  image.texels.reserve(file.pixels.size() * 4);
+  for (const glm::vec4& texel : file.pixels) {
+    for (int c = 0; c < 4; ++c) image.texels.push_back(to_byte(texel[c]));
+  }
   return image;
 }
 

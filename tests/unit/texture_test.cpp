@@ -49,7 +49,7 @@ TEST_SUITE("framework") {
     const std::filesystem::path path = scratch("not_an_image.png");
     std::ofstream(path) << "this is text, not a PNG\n";
     const std::string message = error_of(path, false);
-    CHECK(message.find("not_an_image.png': cannot read it as an image") != std::string::npos);
+    CHECK(message.find("not_an_image.png': not an image stb_image can read") != std::string::npos);
     std::filesystem::remove(path);
   }
 
