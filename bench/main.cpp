@@ -20,6 +20,7 @@
 #include "bench/machine.hpp"
 #include "bench/many_lights.hpp"
 #include "bench/report.hpp"
+#include "bench/texture_filtering.hpp"
 #include "common/platform/context.hpp"
 #include "common/core/error.hpp"
 #include "common/app/lesson_registry.hpp"
@@ -218,6 +219,12 @@ std::vector<Task> all_tasks(const Config& config) {
   }
   tasks.push_back(many_lights_task("attenuation", "range (exact cut-off)", LightPath::specialised,
                                    "range", 0, config));
+  for (const char* filter : {"nearest", "linear", "trilinear"}) {
+    tasks.push_back({"11_textures_and_gamma", std::string("texture_filter: ") + filter,
+                     [=, &config] {
+                       return texture_filter_result(filter, size, config.budget, config.out);
+                     }});
+  }
   return tasks;
 }
 

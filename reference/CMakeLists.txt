@@ -2,5 +2,6 @@
 # chapters against. It shares no code with the shaders; it reads views and OBJ files through the
 # framework.
 add_library(shadelab_reference STATIC
-  lighting_model.cpp ray_cast.cpp reference_render.cpp error_metrics.cpp chapter_render.cpp)
+  lighting_model.cpp ray_cast.cpp reference_render.cpp error_metrics.cpp chapter_render.cpp
+  texture_sampling.cpp)
 target_link_libraries(shadelab_reference PUBLIC shadelab_common PRIVATE shadelab_warnings)

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "common/core/error.hpp"
+#include "reference/texture_sampling.hpp"
 
 namespace shadelab::reference {
 namespace {
@@ -45,7 +46,7 @@ ChapterModel chapter_model(const std::string& name, const std::filesystem::path&
   if (!in) throw Error("reference: cannot read " + file.string() + " (chapter " + name + ")");
   const std::string expected =
       "\"reference\": {\"equations\": one of fixed_light, ambient, lambert, phong, attenuation, "
-      "spot}";
+      "spot, textured}";
   nlohmann::json reference;
   try {
     reference = nlohmann::json::parse(in).at("reference");
@@ -55,7 +56,8 @@ ChapterModel chapter_model(const std::string& name, const std::filesystem::path&
   static const std::map<std::string, Equations> kByName = {
       {"fixed_light", Equations::fixed_light}, {"ambient", Equations::ambient},
       {"lambert", Equations::lambert},         {"phong", Equations::phong},
-      {"attenuation", Equations::attenuation}, {"spot", Equations::spot}};
+      {"attenuation", Equations::attenuation}, {"spot", Equations::spot},
+      {"textured", Equations::textured}};
   const auto equations = reference.find("equations");
   if (equations == reference.end() || !equations->is_string() ||
       kByName.count(equations->get<std::string>()) == 0) {
@@ -84,6 +86,13 @@ LightingModel lighting_model(const ChapterModel& chapter, const Options& options
                       (has("lighting") && options.is("lighting", "per_vertex"));
   // A chapter that declares flat normals (01) shades every face with one normal by definition.
   model.flat_normals = chapter.flat_normals || (has("normals") && options.is("normals", "flat"));
+  if (model.equations == Equations::textured) {
+    // Chapter 11 lights with Blinn-Phong at the object's own exponent.
+    model.blinn_phong = true;
+    model.blinn_scale = 1.0;
+    const std::string& gamma = options.choice("gamma");
+    model.encode_output = gamma != "output_not_encoded" && gamma != "both_wrong";
+  }
   return model;
 }
 
@@ -107,8 +116,10 @@ Vec3 shade(const LightingModel& model, const SurfacePoint& point, const Vec3& ca
     if (model.ambient_term == 1) return ambient_part;
     return model.ambient_term == 2 ? light * c : ambient_part + light * c;
   }
-  const bool positioned_lights =
-      model.equations == Equations::attenuation || model.equations == Equations::spot;
+  const bool positioned_lights = model.equations == Equations::attenuation ||
+                                 model.equations == Equations::spot ||
+                                 model.equations == Equations::textured;
+  const Vec3 specular_color = point.specular_color.value_or(c);
   const Vec3 to_camera = direction_of(camera - point.position);
   Vec3 total = ambient_part;
   for (const LightSpec& l : lights) {
@@ -132,7 +143,7 @@ Vec3 shade(const LightingModel& model, const SurfacePoint& point, const Vec3& ca
         // Classic (OpenGL fixed-function) attenuation: 1 / (1 + a d + b d^2).
         factor = 1.0 / (1.0 + static_cast<double>(l.linear) * d + static_cast<double>(l.quadratic) * d * d);
       }
-      if (l.type == LightType::spot && model.equations == Equations::spot) {
+      if (l.type == LightType::spot && model.equations != Equations::attenuation) {
         // OpenGL's spot exponent: (saturate(-L . spotDirection))^falloff.
         factor *= power(glm::dot(-to_light, to_double(l.direction)), static_cast<double>(l.spot_falloff));
       }
@@ -150,9 +161,14 @@ Vec3 shade(const LightingModel& model, const SurfacePoint& point, const Vec3& ca
         const Vec3 r = 2.0 * glm::dot(n, to_light) * n - to_light;
         specular = power(glm::dot(r, to_camera), point.shininess);
       }
-      light += specular * radiance * c;
+      light += specular * radiance * specular_color;
     }
     total += light * factor;
+  }
+  // The emitted light joins the reflected light in linear values; the sum alone is encoded.
+  total += point.emission;
+  if (model.encode_output) {
+    total = Vec3(srgb_encode(total.x), srgb_encode(total.y), srgb_encode(total.z));
   }
   return total;
 }

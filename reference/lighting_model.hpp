@@ -7,6 +7,7 @@
 #include <glm/vec3.hpp>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,8 @@ enum class Equations {
   phong,        // 06: + Phong or Blinn-Phong specular, directional lights only
   attenuation,  // 07: every light, attenuated; a spot is lit like a point light
   spot,         // 08, 09: every light, attenuated, spots with their cone
+  textured,     // 11: spot's lights on textured surfaces with a white Blinn-Phong highlight,
+                // plus emission, encoded to sRGB (reference/texture_sampling.hpp)
 };
 
 // What the reference needs to know about a chapter, from the chapter itself: the options its
@@ -57,6 +60,7 @@ struct LightingModel {
   // Flat normals (chapter 01, 02's normals=flat) are only approximate on curved shapes: on a
   // cube, a plane or a mesh's own triangles one normal per face is the exact answer.
   bool flat_normals = false;
+  bool encode_output = false;  // 11: the output encoded to sRGB (its gamma option)
 };
 
 // The terms `chapter` computes with `options` in force.
@@ -67,6 +71,8 @@ struct SurfacePoint {
   Vec3 normal;    // world space, unit length
   Vec3 color;     // the object's colour
   double shininess = 32.0;
+  std::optional<Vec3> specular_color;  // 11: the highlight's own colour; else the object's
+  Vec3 emission{0.0};                  // 11: light the surface emits, L_e
 };
 
 // The colour at `point` seen from `camera`: ambient + the sum over lights of (diffuse +

@@ -10,6 +10,7 @@
 
 #include "common/scene/obj_loader.hpp"
 #include "reference/ray_cast.hpp"
+#include "reference/texture_sampling.hpp"
 
 namespace shadelab::reference {
 namespace {
@@ -92,6 +93,7 @@ ReferenceImage render_reference(const View& view, const ChapterModel& chapter, i
   std::vector<Object> objects;
   objects.reserve(view.objects.size());
   for (const ObjectSpec& spec : view.objects) objects.push_back(make_object(spec));
+  TextureCache textures;
 
   // The camera of glm::lookAt and glm::perspective: forward f, side s = f x up, up u = s x f;
   // pixel centres at ((x + 0.5) / w * 2 - 1, 1 - (y + 0.5) / h * 2) in normalised coordinates.
@@ -137,12 +139,27 @@ ReferenceImage render_reference(const View& view, const ChapterModel& chapter, i
       point.normal = glm::normalize(hit_object->normal_matrix * hit.normal);
       point.color = Vec3(hit_object->spec->color);
       point.shininess = static_cast<double>(hit_object->spec->shininess);
+      const Shape shape = hit_object->shape.shape;
+      bool untextured = false;  // a textured chapter's shape the reference has no uvs for
+      if (chapter.equations == Equations::textured) {
+        const Vec3 local_point = hit_object->inverse * (point.position - hit_object->translation);
+        if (const auto uv = surface_uv(shape, local_point)) {
+          const TexturedSurface surface =
+              textured_surface(hit_object->spec->parameters, hit_object->spec->color,
+                               options_at(view, x, width), *uv, textures);
+          point.color = surface.albedo;
+          point.specular_color = Vec3(surface.specular);
+          point.emission = surface.emission;
+          point.shininess = surface.shininess;
+        } else {
+          untextured = true;
+        }
+      }
       out.color[i] = shade(model, point, eye, Vec3(view.ambient), view.lights);
       out.coverage[i] = Coverage::surface;
-      const Shape shape = hit_object->shape.shape;
       const bool curved = shape == Shape::sphere || shape == Shape::torus ||
                           (shape == Shape::mesh && hit_object->shape.mesh.has_normals());
-      out.approximate[i] = model.approximate || (model.flat_normals && curved);
+      out.approximate[i] = model.approximate || (model.flat_normals && curved) || untextured;
     }
   }
   return out;

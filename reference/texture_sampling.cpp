@@ -1,0 +1,132 @@
+#include "reference/texture_sampling.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace shadelab::reference {
+namespace {
+
+// The texel at integer coordinates (i, j), j counted from the bottom row, wrapped (GL_REPEAT).
+Vec3 texel(const TextureImage& image, long i, long j, Decode decode) {
+  const long x = ((i % image.width) + image.width) % image.width;
+  const long y = ((j % image.height) + image.height) % image.height;
+  const std::uint8_t* t = image.at(static_cast<int>(x), image.height - 1 - static_cast<int>(y));
+  Vec3 value(t[0] / 255.0, t[1] / 255.0, t[2] / 255.0);
+  if (decode == Decode::before_filter) {
+    value = Vec3(srgb_decode(value.x), srgb_decode(value.y), srgb_decode(value.z));
+  }
+  return value;
+}
+
+}  // namespace
+
+double srgb_decode(double encoded) {
+  return encoded <= 0.04045 ? encoded / 12.92 : std::pow((encoded + 0.055) / 1.055, 2.4);
+}
+
+double srgb_encode(double linear) {
+  const double c = std::clamp(linear, 0.0, 1.0);
+  return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+}
+
+Vec3 sample_texture(const TextureImage& image, glm::dvec2 uv, bool bilinear, Decode decode) {
+  const double s = uv.x * image.width;
+  const double t = uv.y * image.height;
+  Vec3 value;
+  if (!bilinear) {
+    value = texel(image, static_cast<long>(std::floor(s)), static_cast<long>(std::floor(t)), decode);
+  } else {
+    // Bilinear: the four texels around (s - 1/2, t - 1/2), weighted by the fractions.
+    const double x = s - 0.5;
+    const double y = t - 0.5;
+    const auto i = static_cast<long>(std::floor(x));
+    const auto j = static_cast<long>(std::floor(y));
+    const double a = x - std::floor(x);
+    const double b = y - std::floor(y);
+    value = (1 - a) * (1 - b) * texel(image, i, j, decode) + a * (1 - b) * texel(image, i + 1, j, decode) +
+            (1 - a) * b * texel(image, i, j + 1, decode) + a * b * texel(image, i + 1, j + 1, decode);
+  }
+  if (decode == Decode::after_filter) {
+    value = Vec3(srgb_decode(value.x), srgb_decode(value.y), srgb_decode(value.z));
+  }
+  return value;
+}
+
+std::optional<glm::dvec2> surface_uv(Shape shape, const Vec3& p) {
+  switch (shape) {
+    case Shape::plane:
+      return glm::dvec2((p.x + 1.0) / 2.0, (1.0 - p.z) / 2.0);
+    case Shape::sphere: {
+      // u: the angle around +Y from +Z towards +X; v: 1 at the north pole, 0 at the south.
+      const Vec3 n = glm::normalize(p);
+      double phi = std::atan2(n.x, n.z);
+      if (phi < 0.0) phi += 2.0 * std::numbers::pi;
+      return glm::dvec2(phi / (2.0 * std::numbers::pi),
+                        1.0 - std::acos(std::clamp(n.y, -1.0, 1.0)) / std::numbers::pi);
+    }
+    case Shape::cube: {
+      // The face is the largest coordinate's; on it u runs along the face's "right" axis and v
+      // along its "up" axis (primitives.cpp's face table).
+      const Vec3 a = glm::abs(p);
+      Vec3 right;
+      Vec3 up(0.0, 1.0, 0.0);
+      if (a.x >= a.y && a.x >= a.z) {
+        right = p.x > 0 ? Vec3(0, 0, -1) : Vec3(0, 0, 1);
+      } else if (a.y >= a.z) {
+        right = Vec3(1, 0, 0);
+        up = p.y > 0 ? Vec3(0, 0, -1) : Vec3(0, 0, 1);
+      } else {
+        right = p.z > 0 ? Vec3(1, 0, 0) : Vec3(-1, 0, 0);
+      }
+      return glm::dvec2((glm::dot(p, right) + 1.0) / 2.0, (glm::dot(p, up) + 1.0) / 2.0);
+    }
+    default:
+      return std::nullopt;
+  }
+}
+
+const TextureImage& TextureCache::get(const std::string& file) {
+  auto found = images_.find(file);
+  if (found == images_.end()) {
+    found = images_.emplace(file, read_texture_image(texture_path(file), true)).first;
+  }
+  return found->second;
+}
+
+TexturedSurface textured_surface(const Options& parameters, const glm::vec3& color,
+                                 const Options& options, glm::dvec2 uv, TextureCache& textures) {
+  const std::string& gamma = options.choice("gamma");
+  const bool bilinear = !options.is("filter", "nearest");
+  Decode colors = Decode::before_filter;
+  if (gamma == "texture_as_linear" || gamma == "both_wrong") colors = Decode::none;
+  if (gamma == "decode_in_shader") colors = Decode::after_filter;
+  uv *= static_cast<double>(parameters.number("uv_scale"));
+
+  TexturedSurface surface;
+  surface.albedo = Vec3(color);
+  const std::string& albedo = parameters.choice("albedo_map");
+  if (albedo != "none") {
+    const std::string file = albedo == "tiles"     ? "tiles_albedo.png"
+                             : albedo == "checker" ? "checker_fine.png"
+                                                   : "gray_ramp.png";
+    surface.albedo *= sample_texture(textures.get(file), uv, bilinear, colors);
+  }
+  surface.specular = static_cast<double>(parameters.number("specular"));
+  if (parameters.choice("specular_map") != "none") {
+    // A data texture: never decoded, whatever the gamma option does to colours.
+    surface.specular *= sample_texture(textures.get("tiles_specular.png"), uv, bilinear,
+                                       Decode::none).x;
+  }
+  surface.emission = Vec3(parameters.color("emission")) *
+                     static_cast<double>(parameters.number("emission_strength"));
+  if (parameters.choice("emissive_map") != "none") {
+    surface.emission *= sample_texture(textures.get("tiles_emissive.png"), uv, bilinear, colors);
+  }
+  surface.shininess = static_cast<double>(parameters.number("shininess"));
+  return surface;
+}
+
+}  // namespace shadelab::reference
