@@ -138,7 +138,10 @@ ReferenceImage render_reference(const View& view, const ChapterModel& chapter, i
       point.position = eye + hit.t * direction;
       point.normal = glm::normalize(hit_object->normal_matrix * hit.normal);
       point.color = Vec3(hit_object->spec->color);
-      point.shininess = static_cast<double>(hit_object->spec->shininess);
+      point.parameters = &hit_object->spec->parameters;
+      if (point.parameters->has("shininess")) {
+        point.shininess = static_cast<double>(point.parameters->number("shininess"));
+      }
       const Shape shape = hit_object->shape.shape;
       bool untextured = false;  // a textured chapter's shape the reference has no uvs for
       if (chapter.equations == Equations::textured) {

@@ -1,6 +1,6 @@
 #version 330 core
 // Chapter 11: textured surfaces, emission and the sRGB output (textured.glsl, output.glsl).
-#include "04_ambient/lights.glsl"
+#include "07_attenuation/lights_with_range.glsl"
 #include "output.glsl"
 
 in vec3 v_normal;
