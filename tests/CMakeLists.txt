@@ -41,6 +41,7 @@ doctest_discover_tests(unit_tests ADD_LABELS 1 PROPERTIES LABELS "unit")
 
 # --- golden images ------------------------------------------------------------------------------
 foreach(chapter IN LISTS chapters)
+  file(READ ${SHADELAB_CHAPTERS_DIR}/${chapter}/chapter.json declaration)
   file(GLOB views CONFIGURE_DEPENDS ${SHADELAB_CHAPTERS_DIR}/${chapter}/views/*.json)
   foreach(view IN LISTS views)
     get_filename_component(name ${view} NAME_WE)
@@ -48,10 +49,15 @@ foreach(chapter IN LISTS chapters)
     add_test(NAME golden/${chapter}/${name}
              COMMAND golden_check ${args} --out ${TEST_OUTPUT}/golden/${chapter})
     set_tests_properties(golden/${chapter}/${name} PROPERTIES LABELS "${chapter};golden")
-    add_test(NAME softpipe/${chapter}/${name}
-             COMMAND golden_check ${args} --out ${TEST_OUTPUT}/softpipe/${chapter})
-    set_tests_properties(softpipe/${chapter}/${name} PROPERTIES LABELS "${chapter};softpipe"
-                         ENVIRONMENT "GALLIUM_DRIVER=softpipe")
+    # A view whose answer OpenGL leaves to the implementation (mip-level selection) is named
+    # with the reason in its chapter.json's "softpipe_excluded" and gets no softpipe test.
+    string(JSON why ERROR_VARIABLE on_softpipe GET "${declaration}" softpipe_excluded ${name})
+    if(on_softpipe)
+      add_test(NAME softpipe/${chapter}/${name}
+               COMMAND golden_check ${args} --out ${TEST_OUTPUT}/softpipe/${chapter})
+      set_tests_properties(softpipe/${chapter}/${name} PROPERTIES LABELS "${chapter};softpipe"
+                           ENVIRONMENT "GALLIUM_DRIVER=softpipe")
+    endif()
   endforeach()
   # A float render of the chapter's default view: no NaN or Inf anywhere (label smoke, which the
   # sanitizer preset also runs).
