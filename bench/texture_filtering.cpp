@@ -27,8 +27,11 @@ nlohmann::json receding_checker(const std::string& filter) {
           {"options", {{"filter", filter}}}};
 }
 
-shadelab::Image render(shadelab::Pipeline& driver, const std::filesystem::path& view, int size,
-                       const FrameBudget* budget, FrameTimes* times) {
+// A fresh pipeline per render: setup() builds a new shader library, so a lesson's programs from
+// an earlier setup do not outlive it.
+shadelab::Image render(const std::filesystem::path& view, int size, const FrameBudget* budget,
+                       FrameTimes* times) {
+  shadelab::Pipeline driver("11_textures_and_gamma");
   driver.setup(shadelab::load_view(view, driver.schema()));
   const shadelab::RenderTarget target(size, size);
   if (budget != nullptr) {
@@ -53,15 +56,14 @@ Result texture_filter_result(const std::string& filter, int size, const FrameBud
   const std::filesystem::path truth_view =
       write("texture_filter_supersampled", receding_checker("linear"));
 
-  shadelab::Pipeline driver("11_textures_and_gamma");
   Result result;
   result.suite = "texture_filter";
   result.variant = filter + " " + std::to_string(size) + "px";
   result.chapter = "11_textures_and_gamma";
   result.width = size;
   result.height = size;
-  const shadelab::Image image = render(driver, view, size, &budget, &result.time);
-  const shadelab::Image fine = render(driver, truth_view, size * kSupersampling, nullptr, nullptr);
+  const shadelab::Image image = render(view, size, &budget, &result.time);
+  const shadelab::Image fine = render(truth_view, size * kSupersampling, nullptr, nullptr);
 
   // Error of each pixel against the mean of its 8 x 8 supersamples, in 8-bit units of the
   // encoded output (what a viewer sees).

@@ -79,6 +79,7 @@ class TexturesAndGamma final : public shadelab::Lesson {
   void setup(shadelab::ShaderLibrary& shaders, const shadelab::Scene& scene) override {
     program_ = &shaders.program({"textured.vert", "textured.frag", {}});
     objects_.load(scene);
+    albedo_.clear();
     for (std::size_t i = 1; i < kAlbedoFiles.size(); ++i) {
       albedo_.push_back(load_color_texture(kAlbedoFiles[i]));
     }
