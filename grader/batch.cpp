@@ -120,6 +120,7 @@ int grade_batch(const Paths& paths, const fs::path& self, const BatchRequest& re
   }
   against.add_tree(paths.source_dir / "chapters");
   against.add_tree(paths.source_dir / "common/shaders");
+  against.add_tree(paths.source_dir / "assets/textures");
 
   std::vector<std::string> students;
   for (const auto& entry : fs::directory_iterator(request.batch)) {

@@ -384,13 +384,16 @@ class Grader {
     return {};
   }
 
-  // What every sandbox of `chapter` shows of the tutorial: this chapter's and the earlier
-  // chapters' folders (a chapter builds on those before it, never on a later one), with the
-  // student's files standing in for this chapter's exercise files, whatever path names them.
+  // What every sandbox of `chapter` shows of the tutorial: the project's textures, this chapter's
+  // and the earlier chapters' folders (a chapter builds on those before it, never on a later
+  // one), with the student's files standing in for this chapter's exercise files, whatever path
+  // names them.
   void show_tutorial(Sandbox& sandbox, const std::string& chapter) const {
     for (const std::string& other : chapters_up_to(paths_, chapter)) {
       sandbox.read_only(chapters_dir_ / other);
     }
+    // The project's textures (chapter 11 on): data the chapters read, never a student's.
+    sandbox.read_only(paths_.source_dir / "assets/textures");
     for (const std::string& file : exercise_files(paths_, chapter)) {
       sandbox.read_only(staged(chapter) / file, chapters_dir_ / chapter / file);
     }
