@@ -109,7 +109,7 @@ class TexturesAndGamma final : public shadelab::Lesson {
     };
     objects_.draw_without_lights(program, frame, [&](std::size_t object) {
       const shadelab::Options& parameters = frame.scene.view.objects[object].parameters;
-      const auto albedo = index_of(kAlbedoMaps, parameters.choice("albedo_map"));
+      const auto albedo = static_cast<std::size_t>(parameters.choice_index("albedo_map"));
       if (albedo > 0) pick(albedo_[albedo - 1]).bind(kAlbedoUnit, filter);
       if (parameters.choice("specular_map") != "none") specular_.bind(kSpecularUnit, filter);
       if (parameters.choice("emissive_map") != "none") pick(emissive_).bind(kEmissiveUnit, filter);
@@ -122,13 +122,6 @@ class TexturesAndGamma final : public shadelab::Lesson {
   }
 
  private:
-  static std::size_t index_of(const std::vector<std::string>& choices, const std::string& name) {
-    for (std::size_t i = 0; i < choices.size(); ++i) {
-      if (choices[i] == name) return i;
-    }
-    return 0;  // unreachable: the view parser accepts only declared choices
-  }
-
   const shadelab::ShaderProgram* program_ = nullptr;
   lesson::LitObjects objects_;
   std::vector<ColorTexture> albedo_;  // kAlbedoFiles[1...]
