@@ -1,0 +1,134 @@
+// Chapter 11: textures and gamma. The surface's colour, specular strength and emitted light come
+// from textures; colour textures are sRGB-encoded, so they are uploaded as GL_SRGB8_ALPHA8 and
+// decoded by the sampler, lit in linear values, and the sum is encoded back to sRGB in the shader.
+//
+// Why the shader encodes and not an sRGB framebuffer (GL_FRAMEBUFFER_SRGB): every chapter renders
+// into the framework's RGBA32F target (common/platform/render_target.hpp) so that NaN and Inf
+// survive to the tests, and OpenGL applies the sRGB encode only to sRGB-format attachments, never
+// to a float one. An encode in the shader also keeps the gamma mistakes one option away.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "06_phong/material.hpp"
+#include "08_point_and_spot_lights/spot.hpp"
+#include "common/app/lesson.hpp"
+#include "common/gpu/texture.hpp"
+#include "common/lighting/light_uniforms.hpp"
+
+namespace {
+
+// The texture units of surface_maps.glsl's samplers.
+constexpr int kAlbedoUnit = 0;
+constexpr int kSpecularUnit = 1;
+constexpr int kEmissiveUnit = 2;
+
+// Each map option's choices, "none" first, and the file of each other choice.
+const std::vector<std::string> kAlbedoMaps = {"none", "tiles", "checker", "ramp"};
+const std::vector<std::string> kAlbedoFiles = {"", "tiles_albedo.png", "checker_fine.png",
+                                               "gray_ramp.png"};
+const std::vector<std::string> kSpecularMaps = {"none", "tiles"};
+const std::vector<std::string> kEmissiveMaps = {"none", "tiles"};
+
+// A colour texture twice: as it should be read (sRGB) and as the gamma mistakes read it (the same
+// bytes taken for linear values).
+struct ColorTexture {
+  shadelab::Texture srgb;
+  shadelab::Texture as_linear;
+};
+
+ColorTexture load_color_texture(const std::string& name) {
+  const shadelab::TextureImage image =
+      shadelab::read_texture_image(shadelab::texture_path(name), true);
+  return {shadelab::Texture(image, shadelab::ColorSpace::srgb),
+          shadelab::Texture(image, shadelab::ColorSpace::linear)};
+}
+
+class TexturesAndGamma final : public shadelab::Lesson {
+ public:
+  void declare(shadelab::OptionSet& options) override {
+    options.add_choice("filter", {"trilinear", "linear", "nearest"},
+                       "trilinear: mipmaps, bilinear in the two nearest levels; linear: bilinear "
+                       "in the full-size texture; nearest: the closest texel");
+    options.add_choice("gamma",
+                       {"correct", "texture_as_linear", "output_not_encoded", "both_wrong",
+                        "decode_in_shader"},
+                       "correct: sRGB textures decoded, output encoded; texture_as_linear: sRGB "
+                       "bytes lit as if linear; output_not_encoded: linear values shown as sRGB; "
+                       "both_wrong: both mistakes; decode_in_shader: srgb_decode() after filtering");
+  }
+
+  void declare_object(shadelab::OptionSet& parameters) override {
+    parameters.add_choice("albedo_map", kAlbedoMaps,
+                          "the surface colour's texture (times color): tiles, checker, ramp");
+    parameters.add_choice("specular_map", kSpecularMaps, "the specular strength's texture");
+    parameters.add_choice("emissive_map", kEmissiveMaps, "the emitted light's texture");
+    parameters.add_number("specular", 0.5, 0.0, 1.0, "specular strength (times its map)");
+    lesson::declare_shininess(parameters);  // chapter 06's, the Blinn-Phong exponent here
+    parameters.add_color("emission", glm::vec3(0.0F), "emitted colour (times its map)");
+    parameters.add_number("emission_strength", 1.0, 0.0, 1000.0,
+                          "a multiplier on emission, for light brighter than 1");
+    parameters.add_number("uv_scale", 1.0, 0.0, 1e4,
+                          "how many times the texture repeats across the mesh's uvs");
+  }
+
+  void declare_light(shadelab::OptionSet& parameters) override {
+    lesson::declare_spot_light(parameters);  // chapter 08's lights, unchanged
+  }
+
+  void setup(shadelab::ShaderLibrary& shaders, const shadelab::Scene& scene) override {
+    program_ = &shaders.program({"textured.vert", "textured.frag", {}});
+    objects_.load(scene);
+    albedo_.clear();
+    for (std::size_t i = 1; i < kAlbedoFiles.size(); ++i) {
+      albedo_.push_back(load_color_texture(kAlbedoFiles[i]));
+    }
+    specular_ = shadelab::Texture(
+        shadelab::read_texture_image(shadelab::texture_path("tiles_specular.png"), true),
+        shadelab::ColorSpace::linear);
+    emissive_ = load_color_texture("tiles_emissive.png");
+  }
+
+  void draw(const shadelab::Frame& frame) override {
+    const std::string& gamma = frame.options.choice("gamma");
+    const bool sampler_decodes = gamma == "correct" || gamma == "output_not_encoded";
+    const bool encode = gamma == "correct" || gamma == "texture_as_linear" ||
+                        gamma == "decode_in_shader";
+    const shadelab::TextureFilter filter = shadelab::texture_filter(frame.options.choice("filter"));
+    const shadelab::ShaderProgram& program = *program_;
+    program.use();
+    program.set("u_albedo_texture", kAlbedoUnit);
+    program.set("u_specular_texture", kSpecularUnit);
+    program.set("u_emissive_texture", kEmissiveUnit);
+    program.set("u_encode_output", encode ? 1 : 0);
+    program.set("u_decode_in_shader", gamma == "decode_in_shader" ? 1 : 0);
+    program.set("u_attenuation_mode", 0);  // chapter 07's default: range-based where given
+    lesson::set_lights(program, frame.scene.view.lights);
+    auto pick = [&](const ColorTexture& texture) -> const shadelab::Texture& {
+      return sampler_decodes ? texture.srgb : texture.as_linear;
+    };
+    objects_.draw_without_lights(program, frame, [&](std::size_t object) {
+      const shadelab::Options& parameters = frame.scene.view.objects[object].parameters;
+      const auto albedo = static_cast<std::size_t>(parameters.choice_index("albedo_map"));
+      if (albedo > 0) pick(albedo_[albedo - 1]).bind(kAlbedoUnit, filter);
+      if (parameters.choice("specular_map") != "none") specular_.bind(kSpecularUnit, filter);
+      if (parameters.choice("emissive_map") != "none") pick(emissive_).bind(kEmissiveUnit, filter);
+    });
+  }
+
+  std::string frame_note(const shadelab::Frame& frame) const override {
+    return "gamma: " + frame.options.choice("gamma") + ", filter: " +
+           frame.options.choice("filter");
+  }
+
+ private:
+  const shadelab::ShaderProgram* program_ = nullptr;
+  lesson::LitObjects objects_;
+  std::vector<ColorTexture> albedo_;  // kAlbedoFiles[1...]
+  shadelab::Texture specular_;
+  ColorTexture emissive_;
+};
+
+}  // namespace
+
+SHADELAB_LESSON(TexturesAndGamma)
