@@ -24,6 +24,7 @@
 #include "10_light_culling/light_lists.hpp"
 #include "bench/many_lights.hpp"
 #include "bench/report.hpp"
+#include "bench/texture_filtering.hpp"
 #include "common/platform/context.hpp"
 #include "common/core/error.hpp"
 #include "common/app/lesson_registry.hpp"
@@ -391,6 +392,13 @@ std::vector<Task> all_tasks(const Config& config) {
     tasks.push_back(cut_off_task(label.str(), epsilon, "classic", config));
   }
   tasks.push_back(cut_off_task("range (exact cut-off)", 0.0F, "range", config));
+  for (const char* filter : {"nearest", "linear", "trilinear"}) {
+    tasks.push_back({"11_textures_and_gamma", std::string("texture_filter: ") + filter,
+                     [=, &config] {
+                       return std::vector<Result>{
+                           texture_filter_result(filter, size, config.budget, config.out)};
+                     }});
+  }
   return tasks;
 }
 
