@@ -2,5 +2,5 @@
 # chapters against. It shares no code with the shaders; it reads views and OBJ files through the
 # framework.
 add_library(shadelab_reference STATIC
-  lighting_model.cpp ray_cast.cpp reference_render.cpp error_metrics.cpp chapter_render.cpp)
+  lighting_model.cpp microfacet.cpp ray_cast.cpp reference_render.cpp error_metrics.cpp chapter_render.cpp)
 target_link_libraries(shadelab_reference PUBLIC shadelab_common PRIVATE shadelab_warnings)

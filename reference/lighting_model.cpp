@@ -8,9 +8,11 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <utility>
 
 #include "common/core/error.hpp"
+#include "reference/microfacet.hpp"
 
 namespace shadelab::reference {
 namespace {
@@ -45,7 +47,7 @@ ChapterModel chapter_model(const std::string& name, const std::filesystem::path&
   if (!in) throw Error("reference: cannot read " + file.string() + " (chapter " + name + ")");
   const std::string expected =
       "\"reference\": {\"equations\": one of fixed_light, ambient, lambert, phong, attenuation, "
-      "spot}";
+      "spot, cook_torrance}";
   nlohmann::json reference;
   try {
     reference = nlohmann::json::parse(in).at("reference");
@@ -55,7 +57,8 @@ ChapterModel chapter_model(const std::string& name, const std::filesystem::path&
   static const std::map<std::string, Equations> kByName = {
       {"fixed_light", Equations::fixed_light}, {"ambient", Equations::ambient},
       {"lambert", Equations::lambert},         {"phong", Equations::phong},
-      {"attenuation", Equations::attenuation}, {"spot", Equations::spot}};
+      {"attenuation", Equations::attenuation}, {"spot", Equations::spot},
+      {"cook_torrance", Equations::cook_torrance}};
   const auto equations = reference.find("equations");
   if (equations == reference.end() || !equations->is_string() ||
       kByName.count(equations->get<std::string>()) == 0) {
@@ -80,6 +83,9 @@ LightingModel lighting_model(const ChapterModel& chapter, const Options& options
   if (has("specular")) model.blinn_phong = options.is("specular", "blinn_phong");
   if (has("blinn_exponent") && options.is("blinn_exponent", "same")) model.blinn_scale = 1.0;
   if (has("attenuation")) model.classic_only = options.is("attenuation", "classic");
+  if (has("brdf")) model.blinn_phong_brdf = options.is("brdf", "blinn_phong");
+  if (has("tone_map")) model.tone_map = !options.is("tone_map", "clamp");
+  if (has("exposure")) model.exposure = static_cast<double>(options.number("exposure"));
   model.approximate = (has("normal_matrix") && options.is("normal_matrix", "model")) ||
                       (has("lighting") && options.is("lighting", "per_vertex"));
   // A chapter that declares flat normals (01) shades every face with one normal by definition.
@@ -87,8 +93,76 @@ LightingModel lighting_model(const ChapterModel& chapter, const Options& options
   return model;
 }
 
+namespace {
+
+// How much of light `l` arrives at `position` (attenuation and, for `spot` and later, the cone)
+// and from which direction (to_light, zero where the light has none).
+double arrival(const LightingModel& model, const LightSpec& l, const Vec3& position,
+               Vec3& to_light) {
+  if (l.type == LightType::directional) {
+    to_light = -to_double(l.direction);
+    return 1.0;  // a directional light has no distance, so it never attenuates
+  }
+  const Vec3 offset = to_double(l.position) - position;
+  const double d = glm::length(offset);
+  to_light = direction_of(offset);
+  double factor = 1.0;
+  if (l.range && !model.classic_only) {
+    // Range-based attenuation: saturate(1 - d^2/r^2)^2; range 0 reaches
+    // nothing (the limit r -> 0 at every d > 0).
+    const double r = static_cast<double>(*l.range);
+    const double f = r > 0.0 ? saturate(1.0 - (d / r) * (d / r)) : 0.0;
+    factor = f * f;
+  } else {
+    // Classic (OpenGL fixed-function) attenuation: 1 / (1 + a d + b d^2).
+    factor = 1.0 / (1.0 + static_cast<double>(l.linear) * d + static_cast<double>(l.quadratic) * d * d);
+  }
+  if (l.type == LightType::spot && model.equations != Equations::attenuation) {
+    // OpenGL's spot exponent: (saturate(-L . spotDirection))^falloff.
+    factor *= power(glm::dot(-to_light, to_double(l.direction)), static_cast<double>(l.spot_falloff));
+  }
+  return factor;
+}
+
+// Chapter 12: light intensity is radiance L_i, and each light adds f(l, v) L_i (N.L), with f the
+// Cook and Torrance 1982 microfacet BRDF (reference/microfacet.hpp) or, for brdf=blinn_phong,
+// Blinn 1977's lobe at the GGX highlight's size (exponent 2 / alpha^2 - 2, Walter et al. 2007);
+// then exposure, Reinhard et al. 2002's tone map and the sRGB encode.
+Vec3 shade_cook_torrance(const LightingModel& model, const SurfacePoint& point, const Vec3& camera,
+                         const Vec3& ambient, const std::vector<LightSpec>& lights) {
+  const Vec3& n = point.normal;
+  const Material material{point.color, point.roughness, point.metallic};
+  const Vec3 v = direction_of(camera - point.position);
+  Vec3 total = ambient * point.color;
+  for (const LightSpec& l : lights) {
+    Vec3 to_light;
+    const double factor = arrival(model, l, point.position, to_light);
+    const Vec3 radiance = to_double(l.color) * static_cast<double>(l.intensity);
+    const double n_dot_l = saturate(glm::dot(n, to_light));
+    Vec3 light(0.0);
+    if (model.blinn_phong_brdf) {
+      const double alpha = ggx_alpha(point.roughness);
+      const Vec3 h = direction_of(to_light + v);
+      const double exponent = 2.0 / (alpha * alpha) - 2.0;
+      light = (1.0 - point.metallic) * point.color / std::numbers::pi * n_dot_l +
+              base_reflectance(material) * power(glm::dot(n, h), exponent);
+    } else {
+      const BrdfValue f = cook_torrance_brdf(material, n, to_light, v);
+      light = (f.diffuse + f.specular) * n_dot_l;
+    }
+    total += light * radiance * factor;
+  }
+  const Vec3 exposed = total * model.exposure;
+  return srgb_encode(model.tone_map ? reinhard(exposed) : exposed);
+}
+
+}  // namespace
+
 Vec3 shade(const LightingModel& model, const SurfacePoint& point, const Vec3& camera,
            const Vec3& ambient, const std::vector<LightSpec>& lights) {
+  if (model.equations == Equations::cook_torrance) {
+    return shade_cook_torrance(model, point, camera, ambient, lights);
+  }
   const Vec3& n = point.normal;
   const Vec3& c = point.color;
   if (model.equations == Equations::fixed_light) {
@@ -115,28 +189,7 @@ Vec3 shade(const LightingModel& model, const SurfacePoint& point, const Vec3& ca
     if (!positioned_lights && l.type != LightType::directional) continue;
     const Vec3 radiance = to_double(l.color) * static_cast<double>(l.intensity);
     Vec3 to_light;
-    double factor = 1.0;  // a directional light has no distance, so it never attenuates
-    if (l.type == LightType::directional) {
-      to_light = -to_double(l.direction);
-    } else {
-      const Vec3 offset = to_double(l.position) - point.position;
-      const double d = glm::length(offset);
-      to_light = direction_of(offset);
-      if (l.range && !model.classic_only) {
-        // Range-based attenuation: saturate(1 - d^2/r^2)^2; range 0 reaches
-        // nothing (the limit r -> 0 at every d > 0).
-        const double r = static_cast<double>(*l.range);
-        const double f = r > 0.0 ? saturate(1.0 - (d / r) * (d / r)) : 0.0;
-        factor = f * f;
-      } else {
-        // Classic (OpenGL fixed-function) attenuation: 1 / (1 + a d + b d^2).
-        factor = 1.0 / (1.0 + static_cast<double>(l.linear) * d + static_cast<double>(l.quadratic) * d * d);
-      }
-      if (l.type == LightType::spot && model.equations == Equations::spot) {
-        // OpenGL's spot exponent: (saturate(-L . spotDirection))^falloff.
-        factor *= power(glm::dot(-to_light, to_double(l.direction)), static_cast<double>(l.spot_falloff));
-      }
-    }
+    const double factor = arrival(model, l, point.position, to_light);
     // Lambert 1760: saturate(N . L) C I_L.
     Vec3 light = saturate(glm::dot(n, to_light)) * radiance * c;
     if (model.equations != Equations::lambert) {

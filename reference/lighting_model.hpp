@@ -26,6 +26,7 @@ enum class Equations {
   phong,        // 06: + Phong or Blinn-Phong specular, directional lights only
   attenuation,  // 07: every light, attenuated; a spot is lit like a point light
   spot,         // 08, 09: every light, attenuated, spots with their cone
+  cook_torrance,  // 12: the lights of `spot`, Cook-Torrance microfacet BRDF, tone map, sRGB
 };
 
 // What the reference needs to know about a chapter, from the chapter itself: the options its
@@ -57,6 +58,11 @@ struct LightingModel {
   // Flat normals (chapter 01, 02's normals=flat) are only approximate on curved shapes: on a
   // cube, a plane or a mesh's own triangles one normal per face is the exact answer.
   bool flat_normals = false;
+  // 12: brdf=blinn_phong (Blinn-Phong at the highlight size of the roughness), tone_map=clamp
+  // (no tone map), and the exposure that scales the light before the tone map.
+  bool blinn_phong_brdf = false;
+  bool tone_map = true;
+  double exposure = 1.0;
 };
 
 // The terms `chapter` computes with `options` in force.
@@ -67,6 +73,8 @@ struct SurfacePoint {
   Vec3 normal;    // world space, unit length
   Vec3 color;     // the object's colour
   double shininess = 32.0;
+  double roughness = 0.5;  // 12: the object's declared parameters
+  double metallic = 0.0;
 };
 
 // The colour at `point` seen from `camera`: ambient + the sum over lights of (diffuse +
