@@ -1,0 +1,77 @@
+// Chapter 12: the Cook and Torrance 1982 microfacet BRDF with a Lambert diffuse, and Blinn-Phong
+// at the same highlight size to compare it with. Both return f(l, v) (N.L): what one light's
+// radiance is multiplied by.
+#include "brdf.glsl"
+#include "08_point_and_spot_lights/spot.glsl"
+
+#define BRDF_COOK_TORRANCE 0
+#define BRDF_BLINN_PHONG 1
+
+uniform int u_brdf;          // BRDF_COOK_TORRANCE or BRDF_BLINN_PHONG
+uniform float u_roughness;   // the object's "roughness", 0..1
+uniform float u_metallic;    // the object's "metallic", 0..1
+
+// A silhouette pixel's interpolated normal can face a little away from the camera; it shades as
+// grazing (N.V = 1e-4) rather than with a negative cosine.
+const float kMinNdotV = 1e-4;
+
+// [base-reflectance]
+// F0, the reflectance head-on: 4% for dielectrics (((n - 1) / (n + 1))^2 for n = 1.5: glass,
+// plastic, paint), the albedo itself for metals, which have no diffuse.
+vec3 base_reflectance(vec3 albedo, float metallic) { return mix(vec3(0.04), albedo, metallic); }
+// [base-reflectance]
+
+// [cook-torrance]
+vec3 cook_torrance(vec3 N, vec3 L, vec3 V, vec3 albedo, float roughness, float metallic) {
+  float NdotL = dot(N, L);
+  if (NdotL <= 0.0) return vec3(0.0);  // the light is below this point's horizon
+  float NdotV = max(dot(N, V), kMinNdotV);
+  // L = -V has no half vector (safe_normalize gives 0), but then N.L <= 0 and we left above.
+  vec3 H = safe_normalize(L + V);
+  float alpha = ggx_alpha(roughness);
+  vec3 F0 = base_reflectance(albedo, metallic);
+  vec3 F = F_Schlick(F0, saturate(dot(V, H)));
+  vec3 specular = D_GGX(saturate(dot(N, H)), alpha) * V_SmithGGXCorrelated(NdotV, NdotL, alpha) * F;
+  // Light reaches the matte base through the surface at L and leaves it at V, each crossing
+  // losing the share F that the interface reflects (Shirley et al. 1997). The shortcut 1 - F(V.H)
+  // reflects up to 1.85x the light that arrives at grazing angles (tests/unit/energy_test.cpp).
+  vec3 transmitted = (1.0 - F_Schlick(F0, NdotL)) * (1.0 - F_Schlick(F0, NdotV));
+  vec3 diffuse = transmitted * (1.0 - metallic) * albedo / PI;
+  return (diffuse + specular) * NdotL;
+}
+// [cook-torrance]
+
+// [blinn-phong-matched]
+// Chapter 06's Blinn-Phong with the exponent that gives GGX's highlight size, 2 / alpha^2 - 2
+// (the Blinn-Phong lobe that matches a microfacet distribution of width alpha: Walter et al.
+// 2007), the same diffuse and F0 as its specular colour, but no D, F or G: its peak does not grow
+// as the highlight narrows, and it does not brighten at grazing angles.
+vec3 blinn_phong_matched(vec3 N, vec3 L, vec3 V, vec3 albedo, float roughness, float metallic) {
+  float alpha = ggx_alpha(roughness);
+  vec3 diffuse = lambert_diffuse(N, L, vec3(1.0), (1.0 - metallic) * albedo / PI);
+  return diffuse + blinn_phong_specular(N, L, V, 2.0 / (alpha * alpha) - 2.0, vec3(1.0),
+                                        base_reflectance(albedo, metallic));
+}
+// [blinn-phong-matched]
+
+vec3 brdf_times_cosine(vec3 N, vec3 L, vec3 V, vec3 albedo, float roughness, float metallic) {
+  if (u_brdf == BRDF_BLINN_PHONG) return blinn_phong_matched(N, L, V, albedo, roughness, metallic);
+  return cook_torrance(N, L, V, albedo, roughness, metallic);
+}
+
+// [radiance-sum]
+// The rendering equation without emission, for point-like lights: the integral over incoming
+// directions becomes a sum, L_o = sum over lights of f(l, v) L_i (N.L), where L_i is the light's
+// colour x intensity, attenuated and coned as in chapters 07 and 08 (spot_arrival).
+vec3 reflected_radiance(vec3 N, vec3 position, vec3 albedo, float roughness, float metallic) {
+  vec3 V = safe_normalize(u_camera_position - position);
+  vec3 total = ambient_term(u_ambient_color, albedo);
+  for (int i = 0; i < u_light_count; ++i) {
+    vec3 L;
+    float arriving = spot_arrival(u_lights[i], position, L);
+    vec3 L_i = light_radiance(u_lights[i].color, u_lights[i].intensity) * arriving;
+    total += brdf_times_cosine(N, L, V, albedo, roughness, metallic) * L_i;
+  }
+  return total;
+}
+// [radiance-sum]

@@ -1,0 +1,34 @@
+// Exercise 12: write D_GGX(), V_SmithGGXCorrelated() and F_Schlick(). The rest is complete.
+// Chapter 12: the three factors of the microfacet specular term, D, G (as the visibility V) and
+// F. cook_torrance.glsl puts them together.
+
+#define PI 3.14159265358979
+
+// GGX with alpha = 0 is a delta (a perfect mirror), which a float cannot hold: alpha never drops
+// below 0.002 (Filament's floor, roughness 0.045).
+const float kMinAlpha = 0.002;
+
+// The view files' roughness squared into GGX's alpha (Burley 2012).
+float ggx_alpha(float roughness) { return max(roughness * roughness, kMinAlpha); }
+
+// TODO(exercise 12): the GGX (Trowbridge-Reitz) normal distribution of Walter et al. 2007,
+// D = alpha^2 / (pi ((N.H)^2 (alpha^2 - 1) + 1)^2).
+// Hint: alpha is already squared from the roughness; the formula squares it again.
+float D_GGX(float NdotH, float alpha) {
+  return 1.0 / PI;  // replace: a constant D spreads the highlight over the whole hemisphere
+}
+
+// TODO(exercise 12): Smith's masking-shadowing G for GGX, height-correlated (Heitz 2014),
+// divided by 4 (N.L)(N.V):
+// V = 0.5 / (N.L sqrt((N.V)^2 (1 - alpha^2) + alpha^2) + N.V sqrt((N.L)^2 (1 - alpha^2) + alpha^2)).
+// Hint: written this way there is no division by N.L or N.V alone; the caller passes
+// N.L > 0 and N.V >= 1e-4.
+float V_SmithGGXCorrelated(float NdotV, float NdotL, float alpha) {
+  return 0.25;  // replace: G = (N.L)(N.V), the "implicit" G that darkens nothing at grazing
+}
+
+// TODO(exercise 12): Schlick 1994's Fresnel, F = F0 + (1 - F0) (1 - cos)^5, cos = V.H.
+// Hint: write the fifth power as multiplications; pow() of 0 is fine here, but why rely on it.
+vec3 F_Schlick(vec3 F0, float cosine) {
+  return F0;  // replace: no rise towards grazing angles
+}
