@@ -1,5 +1,6 @@
 # shadelab_bench: the chapters' technique variants, timed and measured against the reference.
-add_executable(shadelab_bench main.cpp frame_timer.cpp machine.cpp report.cpp many_lights.cpp)
+add_executable(shadelab_bench main.cpp frame_timer.cpp machine.cpp report.cpp many_lights.cpp
+                              cook_torrance.cpp)
 get_property(chapters GLOBAL PROPERTY SHADELAB_CHAPTERS)
 set(lessons)
 foreach(chapter IN LISTS chapters)

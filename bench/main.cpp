@@ -16,6 +16,7 @@
 #include <random>
 
 #include "03_inverse_transpose/normal_matrix.hpp"
+#include "bench/cook_torrance.hpp"
 #include "bench/frame_timer.hpp"
 #include "bench/machine.hpp"
 #include "bench/many_lights.hpp"
@@ -53,11 +54,12 @@ struct Task {
 // reference for `reference_chapter`. The view is written to DIR/views/NAME.json first: the
 // reference reads it from there, and a person can re-render any point with the chapter itself.
 Result measure(shadelab::Pipeline& driver, const json& view, const std::string& name,
-               const std::string& reference_chapter, int width, int height, const Config& config) {
+               const std::string& reference_chapter, int width, int height, const Config& config,
+               const fs::path& shaders = {}) {
   const fs::path file = config.out / "views" / (name + ".json");
   fs::create_directories(file.parent_path());
   std::ofstream(file) << view.dump(2);
-  driver.setup(shadelab::load_view(file, driver.options()));
+  driver.setup(shadelab::load_view(file, driver.options()), shaders);
   const shadelab::RenderTarget target(width, height);
   Result result;
   result.chapter = reference_chapter;
@@ -118,6 +120,19 @@ Task many_lights_task(const std::string& suite, const std::string& variant, Ligh
             r.variant = variant;
             r.note = std::to_string(config.grid * config.grid) + " spheres, " +
                      std::to_string(config.lights) + " lights";
+            return r;
+          }};
+}
+
+// Chapter 12's grid with one factor of its BRDF replaced by a constant (bench/cook_torrance.hpp).
+Task brdf_term_task(const ShaderVariant& variant, int size, const Config& config) {
+  return {"12_cook_torrance", "brdf_terms: " + variant.label, [=, &config] {
+            shadelab::Pipeline driver("12_cook_torrance");
+            Result r = measure(driver, cook_torrance_view("cook_torrance"),
+                               "brdf_terms_" + variant.folder.filename().string(),
+                               "12_cook_torrance", size, size, config, variant.folder);
+            r.suite = "brdf_terms";
+            r.variant = variant.label;
             return r;
           }};
 }
@@ -202,6 +217,15 @@ std::vector<Task> all_tasks(const Config& config) {
     for (const char* form : {"model", "inverse_transpose", "cofactor"}) {
       tasks.push_back(normal_matrix_task(form, uniform, config));
     }
+  }
+  for (const char* brdf : {"blinn_phong", "cook_torrance"}) {
+    tasks.push_back(
+        chapter_task("brdf", "12_cook_torrance", brdf, cook_torrance_view(brdf), 48, size, config));
+  }
+  const auto& chapter_12 = shadelab::registered_chapter("12_cook_torrance");
+  for (const ShaderVariant& variant :
+       brdf_term_variants(chapter_12.directory, config.out / "brdf_terms")) {
+    tasks.push_back(brdf_term_task(variant, size, config));
   }
   tasks.push_back(many_lights_task("many_lights", "naive", LightPath::naive, "range", 0, config));
   tasks.push_back(many_lights_task("many_lights", "culled", LightPath::culled, "range", 0, config));

@@ -204,6 +204,7 @@ target_link_libraries(reference_stress PRIVATE doctest_main shadelab_reference s
 target_compile_definitions(reference_stress PRIVATE
   SHADELAB_CH06="$<TARGET_FILE:06_phong>" SHADELAB_CH07="$<TARGET_FILE:07_attenuation>"
   SHADELAB_CH08="$<TARGET_FILE:08_point_and_spot_lights>"
+  SHADELAB_CH12="$<TARGET_FILE:12_cook_torrance>"
   SHADELAB_STRESS_OUT="${TEST_OUTPUT}/stress")
 doctest_discover_tests(reference_stress ADD_LABELS 1 PROPERTIES LABELS "stress;reference")
 

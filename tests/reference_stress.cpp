@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <random>
 #include <string>
 
@@ -49,6 +50,9 @@ void check(const Case& c) {
   CHECK_MESSAGE(m.non_finite == 0, c.name);
   CHECK_MESSAGE(m.max_8bit <= c.max_8bit, c.name);
 }
+
+// Chapter 12's stress bound, measured (see tests/README.md).
+constexpr double kCookTorranceBound = 255;
 
 std::string num(double x) {
   char t[64];
@@ -125,6 +129,34 @@ TEST_SUITE("stress") {
         ", {\"type\": \"spot\", \"position\": [0, 2, 0], \"intensity\": 0, "
         "\"color\": [0, 0, 0]}";
     check({"zero_light", SHADELAB_CH08, scene(1, 0, "1", dark), 8});
+  }
+  TEST_CASE("Cook-Torrance: roughness 0 and 1, F0 = 1, light along the surface, grazing view") {
+    // Chapter 12's guards: alpha's floor (roughness 0), N.L = 0 exactly (a sun along the floor),
+    // N.V -> 0 (a camera almost in the floor's plane), F0 = 1 (a white metal), a light on the
+    // floor; both BRDFs (roughness 1 is Blinn-Phong's exponent 0).
+    const auto ct_scene = [](double roughness, double metallic, double camera_height,
+                             const char* brdf) {
+      return "{\"camera\": {\"position\": [0, " + num(camera_height) +
+             ", 4], \"target\": [0, -0.9, 0]}, \"objects\": [{\"mesh\": \"sphere\", "
+             "\"roughness\": " + num(roughness) + ", \"metallic\": " + num(metallic) +
+             ", \"color\": [1, 1, 1]}, {\"mesh\": \"plane\", \"position\": [0, -1, 0], "
+             "\"scale\": 3, \"roughness\": " + num(roughness) + ", \"metallic\": " +
+             num(metallic) + ", \"color\": [1, 1, 1]}], \"lights\": [{\"type\": "
+             "\"directional\", \"direction\": [1, 0, 0], \"intensity\": 3}, {\"type\": "
+             "\"point\", \"position\": [0, -1, 1.5], \"range\": 2, \"intensity\": 3}, "
+             "{\"type\": \"point\", \"position\": [1, 1.5, 1], \"intensity\": 5}], "
+             "\"options\": {\"brdf\": \"" + std::string(brdf) + "\"}}";
+    };
+    for (const char* brdf : {"cook_torrance", "blinn_phong"}) {
+      for (const double roughness : {0.0, 1.0}) {
+        for (const double camera_height : {1.5, -0.99}) {
+          const std::string name = std::string("ct_") + brdf + "_r" + num(roughness) + "_h" +
+                                   num(camera_height);
+          check({name.c_str(), SHADELAB_CH12, ct_scene(roughness, 1.0, camera_height, brdf),
+                 kCookTorranceBound});
+        }
+      }
+    }
   }
   TEST_CASE("non-finite and out-of-range input is refused with the key named") {
     const OptionSet options = reference::ask_chapter(SHADELAB_CH08).options;

@@ -1,0 +1,27 @@
+// Chapter 12's rows: Blinn-Phong against Cook-Torrance on the same spheres, and what each factor
+// of the microfacet term (D, G, F) costs, measured by replacing it with a constant in a copy of
+// the chapter's brdf.glsl, passed to the chapter as an exercise's shader folder would be.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace bench {
+
+// Three rows of spheres over roughness, lit by a sun and a point light, with brdf=`brdf`.
+nlohmann::json cook_torrance_view(const std::string& brdf);
+
+struct ShaderVariant {
+  std::string label;             // "without D", ...
+  std::filesystem::path folder;  // holds the changed brdf.glsl
+};
+
+// Writes each variant's brdf.glsl under `out` (from the chapter's own file in `chapter_dir`).
+// Throws shadelab::Error when the line a variant replaces is no longer in the chapter's file.
+std::vector<ShaderVariant> brdf_term_variants(const std::filesystem::path& chapter_dir,
+                                              const std::filesystem::path& out);
+
+}  // namespace bench
