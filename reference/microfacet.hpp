@@ -23,7 +23,7 @@ inline constexpr double kMinNdotV = 1e-4;
 // is through_view_and_light: light enters the surface at L and leaves it at V, each crossing
 // transmits 1 - F of it (Shirley et al. 1997's coupling of a matte base under a smooth coat).
 // half_vector, 1 - F(V.H), is the common shortcut (one F for both lobes); the energy test shows
-// it reflecting up to 85% more than arrives at grazing angles, so the chapter does not use it.
+// it reflecting up to 81% more than arrives at grazing angles, so the chapter does not use it.
 enum class DiffuseWeight { through_view_and_light, half_vector };
 
 struct Material {

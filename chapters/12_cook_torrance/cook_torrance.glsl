@@ -34,7 +34,7 @@ vec3 cook_torrance(vec3 N, vec3 L, vec3 V, vec3 albedo, float roughness, float m
   vec3 specular = D_GGX(saturate(dot(N, H)), alpha) * V_SmithGGXCorrelated(NdotV, NdotL, alpha) * F;
   // Light reaches the matte base through the surface at L and leaves it at V, each crossing
   // losing the share F that the interface reflects (Shirley et al. 1997). The shortcut 1 - F(V.H)
-  // reflects up to 1.85x the light that arrives at grazing angles (tests/unit/energy_test.cpp).
+  // reflects up to 1.81x the light that arrives at grazing angles (tests/unit/energy_test.cpp).
   vec3 transmitted = (1.0 - F_Schlick(F0, NdotL)) * (1.0 - F_Schlick(F0, NdotV));
   vec3 diffuse = transmitted * (1.0 - metallic) * albedo / PI;
   return (diffuse + specular) * NdotL;
