@@ -1,6 +1,8 @@
 // Chapter 12: from the HDR radiance the lights add up to the display's 0..1. Cook-Torrance's
 // highlights exceed 1 by orders of magnitude (D's peak is 1 / (pi alpha^2)); clamping them
 // bleaches a coloured highlight to white and flattens everything bright to one value.
+#include "11_textures_and_gamma/srgb.glsl"
+
 #define TONE_MAP_REINHARD 0
 #define TONE_MAP_CLAMP 1
 
