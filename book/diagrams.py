@@ -15,6 +15,7 @@ std140 layout of the GLSL struct, so the picture cannot show a layout the code d
     std140_light     the std140 layout of chapter 09's Light as a byte map
     std140_hlsl_order  the same for the exercise starter's HLSL order (after the exercise: it
                      answers the exercise's question)
+    ggx_lobes        GGX's D against Blinn-Phong at the matched exponent (chapter 12)
 
 Run it alone to write every diagram to a folder: diagrams.py [--source-root DIR] OUT_DIR
 """
@@ -483,9 +484,55 @@ def std140_hlsl_order(root):
     return svg.render()
 
 
+# --- chapter 12: GGX against Blinn-Phong at the matched exponent ------------------------------
+
+# book/12_cook_torrance.md's comparison view: roughness 0.15, 0.35 and 0.6 (alpha = roughness^2).
+LOBE_ROUGHNESS = (0.35, 0.6)
+
+
+def ggx_d(cos_h, alpha):
+    """brdf.glsl's D_GGX (Walter et al. 2007)."""
+    d = cos_h * cos_h * (alpha * alpha - 1.0) + 1.0
+    return alpha * alpha / (math.pi * d * d)
+
+
+def blinn_phong_d(cos_h, alpha):
+    """Blinn-Phong as a normalised distribution, (n + 2) / (2 pi) cos^n, n = 2 / alpha^2 - 2."""
+    n = 2.0 / (alpha * alpha) - 2.0
+    return (n + 2.0) / (2.0 * math.pi) * cos_h ** n
+
+
+def ggx_lobes(_root):
+    svg = Svg(640, 430)
+    x0, y0, w, h, t_max = 80, 360, 520, 230, 60.0
+
+    def at(theta, value):
+        return (x0 + w * theta / t_max, y0 - h * value)
+
+    plot_frame(svg, x0, y0, w, h, t_max, [0, 10, 20, 30, 40, 50, 60], "angle between N and H (degrees)",
+               "D / D(0)")
+    samples = [t_max * k / 300 for k in range(301)]
+    for line, (roughness, dash) in enumerate(zip(LOBE_ROUGHNESS, (None, "6 4"))):
+        alpha = roughness * roughness
+        cosines = [math.cos(math.radians(t)) for t in samples]
+        for d, color in ((ggx_d, COLORS["H"]), (blinn_phong_d, COLORS["N"])):
+            peak = d(1.0, alpha)
+            svg.polyline([at(t, d(c, alpha) / peak) for t, c in zip(samples, cosines)], color, 2.5,
+                         dash)
+        halves = [next(t for t, c in zip(samples, cosines) if d(c, alpha) < d(1.0, alpha) / 2)
+                  for d in (ggx_d, blinn_phong_d)]
+        svg.text(x0, 76 + 20 * line, f"roughness {roughness:g}{' (dashed)' if dash else ''}: "
+                 f"half height at {halves[0]:.1f}° (GGX), {halves[1]:.1f}° (Blinn-Phong)", 13,
+                 INK, "start")
+    svg.text(x0, 28, "GGX (Walter et al. 2007)", 14, COLORS["H"], "start")
+    svg.text(x0, 50, "Blinn-Phong, normalised, exponent 2 / alpha² − 2", 14, COLORS["N"],
+             "start")
+    return svg.render()
+
+
 DIAGRAMS = {"vectors": vectors, "half_angle": half_angle, "normal_scale": normal_scale,
             "attenuation": attenuation, "spot_cone": spot_cone, "std140_light": std140_light,
-            "std140_hlsl_order": std140_hlsl_order}
+            "std140_hlsl_order": std140_hlsl_order, "ggx_lobes": ggx_lobes}
 
 
 def main():
