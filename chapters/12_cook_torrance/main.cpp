@@ -3,9 +3,14 @@
 // towards the eye (D), the share each reflects (F) and the facets the others hide (G). Light
 // intensities are radiance now, the sum is HDR, and a tone map brings it to the display.
 #include "common/app/lesson.hpp"
+#include "common/gpu/texture.hpp"
 #include "common/lighting/light_uniforms.hpp"
 
 namespace {
+
+// The texture units of chapter 11's samplers (11_textures_and_gamma/surface_maps.glsl).
+constexpr int kAlbedoUnit = 0;
+constexpr int kMaterialUnit = 1;  // u_specular_texture: the tiles' specular map, linear data
 
 class CookTorrance final : public shadelab::Lesson {
  public:
@@ -24,12 +29,24 @@ class CookTorrance final : public shadelab::Lesson {
                           "microfacet spread: 0 a mirror (alpha clamped at 0.002), 1 fully matte");
     parameters.add_number("metallic", 0.0, 0.0, 1.0,
                           "0 a dielectric (F0 = 4%, a diffuse albedo), 1 a metal (F0 = albedo)");
+    // Chapter 11's maps and the uv scale its vertex shader reads (material_maps.glsl).
+    parameters.add_choice("albedo_map", {"none", "tiles"}, "the albedo's texture (times color)");
+    parameters.add_choice("material_map", {"none", "tiles"},
+                          "roughness x (1 - s), metallic x smoothstep(0.6, 0.9, s) from the "
+                          "tiles' specular map s");
+    parameters.add_number("uv_scale", 1.0, 0.0, 1e4, "how many times the textures repeat");
   }
 
   void setup(shadelab::ShaderLibrary& shaders, const shadelab::Scene& scene) override {
     program_ =
-        &shaders.program({"03_inverse_transpose/world_normals.vert", "cook_torrance.frag", {}});
+        &shaders.program({"11_textures_and_gamma/textured.vert", "cook_torrance.frag", {}});
     objects_.load(scene);
+    albedo_ = shadelab::Texture(
+        shadelab::read_texture_image(shadelab::texture_path("tiles_albedo.png"), true),
+        shadelab::ColorSpace::srgb);
+    material_ = shadelab::Texture(
+        shadelab::read_texture_image(shadelab::texture_path("tiles_specular.png"), true),
+        shadelab::ColorSpace::linear);
   }
 
   void draw(const shadelab::Frame& frame) override {
@@ -39,12 +56,18 @@ class CookTorrance final : public shadelab::Lesson {
     program_->set("u_exposure", frame.options.number("exposure"));
     // Chapter 07's ATTENUATION_RANGE: a light with a range fades to 0 there, others classically.
     program_->set("u_attenuation_mode", 0);
+    program_->set("u_albedo_texture", kAlbedoUnit);
+    program_->set("u_specular_texture", kMaterialUnit);
+    albedo_.bind(kAlbedoUnit, shadelab::TextureFilter::trilinear);
+    material_.bind(kMaterialUnit, shadelab::TextureFilter::trilinear);
     objects_.draw(*program_, frame);  // u_roughness and u_metallic per object, as declared
   }
 
  private:
   const shadelab::ShaderProgram* program_ = nullptr;
   lesson::LitObjects objects_;
+  shadelab::Texture albedo_;
+  shadelab::Texture material_;
 };
 
 }  // namespace

@@ -1,0 +1,29 @@
+// Chapter 12: roughness and metallic per pixel, from chapter 11's textures. The albedo comes from
+// chapter 11's albedo map (decoded from sRGB by the sampler); the two material numbers from its
+// specular map, linear data, read the way glTF 2.0 reads a metallic-roughness texture: the
+// object's own roughness and metallic are factors that the texel scales.
+#include "11_textures_and_gamma/surface_maps.glsl"
+
+uniform int u_material_map;  // the object's "material_map": 0 none, 1 the tiles' specular map
+
+struct Material {
+  vec3 albedo;
+  float roughness;
+  float metallic;
+};
+
+// [material-maps]
+// The tiles' specular strength s is high on the glazed teal tiles (0.90), middling on the
+// terracotta (0.50) and near zero in the grout (0.03). Read as a material: roughness scales with
+// 1 - s (glaze smooth, grout matte), and only the glazed tiles are metal (a smooth step from
+// s = 0.6 to 0.9 keeps the filtered texels between two tiles from switching abruptly).
+Material surface_material(vec2 uv) {
+  Material m = Material(surface_albedo(uv), u_roughness, u_metallic);
+  if (u_material_map != 0) {
+    float s = texture(u_specular_texture, uv).r;
+    m.roughness *= 1.0 - s;
+    m.metallic *= smoothstep(0.6, 0.9, s);
+  }
+  return m;
+}
+// [material-maps]
