@@ -2,6 +2,7 @@
 // spread is the roughness; Cook and Torrance 1982's BRDF counts the facets that reflect the light
 // towards the eye (D), the share each reflects (F) and the facets the others hide (G). Light
 // intensities are radiance now, the sum is HDR, and a tone map brings it to the display.
+#include "08_point_and_spot_lights/spot.hpp"
 #include "common/app/lesson.hpp"
 #include "common/gpu/texture.hpp"
 #include "common/lighting/light_uniforms.hpp"
@@ -35,6 +36,11 @@ class CookTorrance final : public shadelab::Lesson {
                           "roughness x (1 - s), metallic x smoothstep(0.6, 0.9, s) from the "
                           "tiles' specular map s");
     parameters.add_number("uv_scale", 1.0, 0.0, 1e4, "how many times the textures repeat");
+  }
+
+  // Chapter 08's lights: range or classic attenuation, and the spot cone.
+  void declare_light(shadelab::OptionSet& parameters) override {
+    lesson::declare_spot_light(parameters);
   }
 
   void setup(shadelab::ShaderLibrary& shaders, const shadelab::Scene& scene) override {
