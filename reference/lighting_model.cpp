@@ -135,7 +135,8 @@ double arrival(const LightingModel& model, const LightSpec& l, const Vec3& posit
 
 // Chapter 12: light intensity is radiance L_i, and each light adds f(l, v) L_i (N.L), with f the
 // Cook and Torrance 1982 microfacet BRDF (reference/microfacet.hpp) or, for brdf=blinn_phong,
-// Blinn 1977's lobe at the GGX highlight's size (exponent 2 / alpha^2 - 2, Walter et al. 2007);
+// Blinn 1977's lobe at the GGX highlight's size (exponent 2 / alpha^2 - 2, Walter et al. 2007),
+// normalised;
 // then exposure, Reinhard et al. 2002's tone map and the sRGB encode.
 Vec3 shade_cook_torrance(const LightingModel& model, const SurfacePoint& point, const Vec3& camera,
                          const Vec3& ambient, const std::vector<LightSpec>& lights) {
@@ -153,11 +154,14 @@ Vec3 shade_cook_torrance(const LightingModel& model, const SurfacePoint& point, 
     const double n_dot_l = saturate(glm::dot(n, to_light));
     Vec3 light(0.0);
     if (model.blinn_phong_brdf) {
+      // Normalised Blinn-Phong (Akenine-Moller, Haines and Hoffman 2008): (n + 8) / (8 pi).
       const double alpha = ggx_alpha(material.roughness);
       const Vec3 h = direction_of(to_light + v);
       const double exponent = 2.0 / (alpha * alpha) - 2.0;
-      light = (1.0 - material.metallic) * point.color / std::numbers::pi * n_dot_l +
-              base_reflectance(material) * power(glm::dot(n, h), exponent);
+      const double normalisation = (exponent + 8.0) / (8.0 * std::numbers::pi);
+      light = ((1.0 - material.metallic) * point.color / std::numbers::pi +
+               base_reflectance(material) * normalisation * power(glm::dot(n, h), exponent)) *
+              n_dot_l;
     } else {
       const BrdfValue f = cook_torrance_brdf(material, n, to_light, v);
       light = (f.diffuse + f.specular) * n_dot_l;

@@ -68,11 +68,13 @@ BrdfValue cook_torrance_brdf(const Material& m, const Vec3& n, const Vec3& l, co
   const double g = smith_g2_height_correlated(n_dot_v, n_dot_l, alpha);
   BrdfValue out;
   out.specular = f * (d * g / (4.0 * n_dot_l * n_dot_v));
+  // The diffuse base belongs to the dielectric part (1 - metallic), behind a 4% interface.
+  const Vec3 dielectric(0.04);
   const Vec3 transmitted =
       m.diffuse_weight == DiffuseWeight::half_vector
           ? Vec3(1.0) - f
-          : (Vec3(1.0) - schlick_fresnel(base_reflectance(m), n_dot_l)) *
-                (Vec3(1.0) - schlick_fresnel(base_reflectance(m), n_dot_v));
+          : (Vec3(1.0) - schlick_fresnel(dielectric, n_dot_l)) *
+                (Vec3(1.0) - schlick_fresnel(dielectric, n_dot_v));
   out.diffuse = transmitted * (1.0 - m.metallic) * m.albedo / kPi;
   return out;
 }
@@ -115,7 +117,8 @@ Albedo directional_albedo(const Material& m, double n_dot_v, int samples) {
 }
 
 Vec3 reinhard(const Vec3& color) {
-  return color / (Vec3(1.0) + color);
+  const double luminance = 0.2126 * color.r + 0.7152 * color.g + 0.0722 * color.b;
+  return color / (1.0 + luminance);
 }
 
 Vec3 srgb_encode(const Vec3& linear) {

@@ -20,8 +20,9 @@ inline constexpr double kMinAlpha = 0.002;
 inline constexpr double kMinNdotV = 1e-4;
 
 // Which Fresnel factor keeps the diffuse out of the light the specular reflected. The chapter's
-// is through_view_and_light: light enters the surface at L and leaves it at V, each crossing
-// transmits 1 - F of it (Shirley et al. 1997's coupling of a matte base under a smooth coat).
+// is through_view_and_light: light enters the surface at L and leaves it at V, and each crossing
+// of the dielectric's 4% interface transmits 1 - F of it (the coupled diffuse terms of Shirley et
+// al. 1997 and Ashikhmin and Shirley 2000 are such products). Metals have no diffuse.
 // half_vector, 1 - F(V.H), is the common shortcut (one F for both lobes); the energy test shows
 // it reflecting up to 81% more than arrives at grazing angles, so the chapter does not use it.
 enum class DiffuseWeight { through_view_and_light, half_vector };
@@ -47,7 +48,7 @@ Vec3 schlick_fresnel(const Vec3& f0, double cosine);
 Vec3 base_reflectance(const Material& m);
 
 struct BrdfValue {
-  Vec3 diffuse;   // (1 - F(N.L))(1 - F(N.V))(1 - metallic) albedo / pi
+  Vec3 diffuse;   // (1 - F(N.L))(1 - F(N.V))(1 - metallic) albedo / pi, F0 = 0.04
   Vec3 specular;  // D F G / (4 (N.L)(N.V))
 };
 // f(l, v) for unit n, l, v; zero where N.L <= 0.
@@ -63,7 +64,7 @@ struct Albedo {
 };
 Albedo directional_albedo(const Material& m, double n_dot_v, int samples);
 
-// Reinhard et al. 2002, the simple global operator per channel: x / (1 + x).
+// Reinhard et al. 2002's simple global operator on the Rec. 709 luminance Y: c / (1 + Y).
 Vec3 reinhard(const Vec3& color);
 // IEC 61966-2-1 (sRGB): 12.92 x below 0.0031308, 1.055 x^(1/2.4) - 0.055 above.
 Vec3 srgb_encode(const Vec3& linear);

@@ -2,7 +2,7 @@
 // Chapter 12: physically based shading. The lights of chapter 08 (uniforms of chapter 04), the
 // Cook-Torrance BRDF (cook_torrance.glsl) on a material that may come from chapter 11's textures
 // (material_maps.glsl), then a tone map and chapter 11's sRGB encode.
-#include "04_ambient/lights.glsl"
+#include "07_attenuation/lights_with_range.glsl"
 #include "cook_torrance.glsl"
 #include "material_maps.glsl"
 #include "tone_map.glsl"

@@ -33,24 +33,32 @@ vec3 cook_torrance(vec3 N, vec3 L, vec3 V, vec3 albedo, float roughness, float m
   vec3 F = F_Schlick(F0, saturate(dot(V, H)));
   vec3 specular = D_GGX(saturate(dot(N, H)), alpha) * V_SmithGGXCorrelated(NdotV, NdotL, alpha) * F;
   // Light reaches the matte base through the surface at L and leaves it at V, each crossing
-  // losing the share F that the interface reflects (Shirley et al. 1997). The shortcut 1 - F(V.H)
-  // reflects up to 1.81x the light that arrives at grazing angles (tests/unit/energy_test.cpp).
-  vec3 transmitted = (1.0 - F_Schlick(F0, NdotL)) * (1.0 - F_Schlick(F0, NdotV));
+  // losing the share that the interface reflects: a product of two transmissions, as in the
+  // coupled diffuse terms of Shirley et al. 1997 and Ashikhmin and Shirley 2000. Only the
+  // dielectric part (1 - metallic) has a diffuse base, so its F0 is the dielectric's 4% (glTF
+  // 2.0 mixes a dielectric and a metal BRDF the same way). The shortcut 1 - F(V.H) reflects up
+  // to 1.81x the light that arrives at grazing angles (tests/unit/energy_test.cpp).
+  float transmitted =
+      (1.0 - F_Schlick(vec3(0.04), NdotL).x) * (1.0 - F_Schlick(vec3(0.04), NdotV).x);
   vec3 diffuse = transmitted * (1.0 - metallic) * albedo / PI;
   return (diffuse + specular) * NdotL;
 }
 // [cook-torrance]
 
 // [blinn-phong-matched]
-// Chapter 06's Blinn-Phong with the exponent that gives GGX's highlight size, 2 / alpha^2 - 2
-// (the Blinn-Phong lobe that matches a microfacet distribution of width alpha: Walter et al.
-// 2007), the same diffuse and F0 as its specular colour, but no D, F or G: its peak does not grow
-// as the highlight narrows, and it does not brighten at grazing angles.
+// Chapter 06's Blinn-Phong lobe with the exponent that gives GGX's highlight its size,
+// n = 2 / alpha^2 - 2 (Walter et al. 2007), normalised the way Akenine-Moller, Haines and Hoffman
+// 2008 do, (n + 8) / (8 pi), so that a narrower highlight is brighter as a microfacet one is, with
+// F0 as its colour and the same diffuse. What it lacks is G and Fresnel's rise at grazing angles,
+// and its lobe's shape is not GGX's (book/diagrams.py's ggx_lobes).
 vec3 blinn_phong_matched(vec3 N, vec3 L, vec3 V, vec3 albedo, float roughness, float metallic) {
   float alpha = ggx_alpha(roughness);
+  float exponent = 2.0 / (alpha * alpha) - 2.0;
+  float NdotL = saturate(dot(N, L));
   vec3 diffuse = lambert_diffuse(N, L, vec3(1.0), (1.0 - metallic) * albedo / PI);
-  return diffuse + blinn_phong_specular(N, L, V, 2.0 / (alpha * alpha) - 2.0, vec3(1.0),
-                                        base_reflectance(albedo, metallic));
+  vec3 scale = vec3((exponent + 8.0) / (8.0 * PI) * NdotL);
+  vec3 F0 = base_reflectance(albedo, metallic);
+  return diffuse + blinn_phong_specular(N, L, V, exponent, scale, F0);
 }
 // [blinn-phong-matched]
 

@@ -20,7 +20,8 @@ class CookTorrance final : public shadelab::Lesson {
                        "cook_torrance: GGX D, Smith G, Schlick F and a Lambert diffuse; "
                        "blinn_phong: chapter 06's lobe at the same highlight size");
     options.add_choice("tone_map", {"reinhard", "clamp"},
-                       "reinhard: x / (1 + x); clamp: no tone map, values above 1 clip");
+                       "reinhard: colour / (1 + luminance); clamp: no tone map, values above 1 "
+                       "clip");
     options.add_number("exposure", 1.0, 0.0, 64.0, "scales the radiance before the tone map");
   }
 

@@ -10,9 +10,14 @@ uniform int u_tone_map;     // TONE_MAP_REINHARD or TONE_MAP_CLAMP
 uniform float u_exposure;   // scales the radiance before the tone map
 
 // [reinhard]
-// Reinhard et al. 2002's global operator, x / (1 + x), per channel: about x for dark values,
-// approaching 1 (never reaching it) for bright ones, so no highlight clips.
-vec3 reinhard(vec3 x) { return x / (1.0 + x); }
+// Reinhard et al. 2002's global operator on luminance, Y / (1 + Y): about Y for dark values,
+// approaching 1 (never reaching it) for bright ones. The colour is scaled by the same factor, so
+// its hue and saturation stay (applied per channel instead, x / (1 + x) pulls every bright colour
+// towards white). Y is the Rec. 709 luminance of linear RGB (ITU-R BT.709).
+vec3 reinhard(vec3 x) {
+  float luminance = dot(x, vec3(0.2126, 0.7152, 0.0722));
+  return x / (1.0 + luminance);
+}
 // [reinhard]
 
 // [display-encode]

@@ -20,7 +20,8 @@ float D_GGX(float NdotH, float alpha) {
 
 // TODO(exercise 12): Smith's masking-shadowing G for GGX, height-correlated (Heitz 2014),
 // divided by 4 (N.L)(N.V):
-// V = 0.5 / (N.L sqrt((N.V)^2 (1 - alpha^2) + alpha^2) + N.V sqrt((N.L)^2 (1 - alpha^2) + alpha^2)).
+// V = 0.5 / (N.L sqrt((N.V)^2 (1 - alpha^2) + alpha^2)
+//            + N.V sqrt((N.L)^2 (1 - alpha^2) + alpha^2)).
 // Hint: written this way there is no division by N.L or N.V alone; the caller passes
 // N.L > 0 and N.V >= 1e-4.
 float V_SmithGGXCorrelated(float NdotV, float NdotL, float alpha) {
