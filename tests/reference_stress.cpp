@@ -51,8 +51,9 @@ void check(const Case& c) {
   CHECK_MESSAGE(m.max_8bit <= c.max_8bit, c.name);
 }
 
-// Chapter 12's stress bound, measured (see tests/README.md).
-constexpr double kCookTorranceBound = 255;
+// Chapter 12's stress bound: measured 22 (roughness 0 seen from 0.01 above the floor, where the
+// mirror's pinpoint highlights sit on interpolated normals), every other case 2 or less.
+constexpr double kCookTorranceBound = 32;
 
 std::string num(double x) {
   char t[64];
@@ -152,8 +153,8 @@ TEST_SUITE("stress") {
     for (const char* brdf : {"cook_torrance", "blinn_phong"}) {
       for (const double roughness : {0.0, 1.0}) {
         for (const double camera_height : {1.5, -0.99}) {
-          const std::string name = std::string("ct_") + brdf + "_r" + num(roughness) + "_h" +
-                                   num(camera_height);
+          const std::string name = std::string("ct_") + brdf + "_roughness_" + num(roughness) +
+                                   (camera_height < 0 ? "_grazing" : "_above");
           check({name.c_str(), SHADELAB_CH12, ct_scene(roughness, 1.0, camera_height, brdf),
                  kCookTorranceBound});
         }
