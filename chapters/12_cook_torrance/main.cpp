@@ -2,6 +2,8 @@
 // spread is the roughness; Cook and Torrance 1982's BRDF counts the facets that reflect the light
 // towards the eye (D), the share each reflects (F) and the facets the others hide (G). Light
 // intensities are radiance now, the sum is HDR, and a tone map brings it to the display.
+#include <string>
+
 #include "08_point_and_spot_lights/spot.hpp"
 #include "common/app/lesson.hpp"
 #include "common/gpu/texture.hpp"
@@ -34,8 +36,8 @@ class CookTorrance final : public shadelab::Lesson {
     // Chapter 11's maps and the uv scale its vertex shader reads (material_maps.glsl).
     parameters.add_choice("albedo_map", {"none", "tiles"}, "the albedo's texture (times color)");
     parameters.add_choice("material_map", {"none", "tiles"},
-                          "roughness x (1 - s), metallic x smoothstep(0.6, 0.9, s) from the "
-                          "tiles' specular map s");
+                          "roughness x (1 - s), metallic x s^2, s from the tiles' specular "
+                          "map");
     parameters.add_number("uv_scale", 1.0, 0.0, 1e4, "how many times the textures repeat");
   }
 
@@ -68,6 +70,11 @@ class CookTorrance final : public shadelab::Lesson {
     albedo_.bind(kAlbedoUnit, shadelab::TextureFilter::trilinear);
     material_.bind(kMaterialUnit, shadelab::TextureFilter::trilinear);
     objects_.draw(*program_, frame);  // u_roughness and u_metallic per object, as declared
+  }
+
+  std::string frame_note(const shadelab::Frame& frame) const override {
+    return "brdf: " + frame.options.choice("brdf") + ", tone map: " +
+           frame.options.choice("tone_map");
   }
 
  private:

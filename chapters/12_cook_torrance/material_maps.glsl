@@ -15,14 +15,16 @@ struct Material {
 // [material-maps]
 // The tiles' specular strength s is high on the glazed teal tiles (0.90), middling on the
 // terracotta (0.50) and near zero in the grout (0.03). Read as a material: roughness scales with
-// 1 - s (glaze smooth, grout matte), and only the glazed tiles are metal (a smooth step from
-// s = 0.6 to 0.9 keeps the filtered texels between two tiles from switching abruptly).
+// 1 - s (glaze smooth, grout matte) and metallic with s^2 (the glaze 0.81, the terracotta 0.25).
+// Both stay smooth functions of the filtered texel: a threshold on s would switch between metal
+// and dielectric inside one pixel at every tile edge, where another rasterizer's filtering
+// (softpipe's, measured: 0.5% of the pixels off instead of 0.14%) decides differently.
 Material surface_material(vec2 uv) {
   Material m = Material(surface_albedo(uv), u_roughness, u_metallic);
   if (u_material_map != 0) {
     float s = texture(u_specular_texture, uv).r;
     m.roughness *= 1.0 - s;
-    m.metallic *= smoothstep(0.6, 0.9, s);
+    m.metallic *= s * s;
   }
   return m;
 }
