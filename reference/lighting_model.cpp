@@ -13,6 +13,7 @@
 
 #include "common/core/error.hpp"
 #include "reference/microfacet.hpp"
+#include "reference/texture_sampling.hpp"
 
 namespace shadelab::reference {
 namespace {
@@ -53,7 +54,7 @@ ChapterModel chapter_model(const std::string& name, const std::filesystem::path&
   if (!in) throw Error("reference: cannot read " + file.string() + " (chapter " + name + ")");
   const std::string expected =
       "\"reference\": {\"equations\": one of fixed_light, ambient, lambert, phong, attenuation, "
-      "spot, cook_torrance}";
+      "spot, textured, cook_torrance}";
   nlohmann::json reference;
   try {
     reference = nlohmann::json::parse(in).at("reference");
@@ -64,6 +65,7 @@ ChapterModel chapter_model(const std::string& name, const std::filesystem::path&
       {"fixed_light", Equations::fixed_light}, {"ambient", Equations::ambient},
       {"lambert", Equations::lambert},         {"phong", Equations::phong},
       {"attenuation", Equations::attenuation}, {"spot", Equations::spot},
+      {"textured", Equations::textured},
       {"cook_torrance", Equations::cook_torrance}};
   const auto equations = reference.find("equations");
   if (equations == reference.end() || !equations->is_string() ||
@@ -96,6 +98,13 @@ LightingModel lighting_model(const ChapterModel& chapter, const Options& options
                       (has("lighting") && options.is("lighting", "per_vertex"));
   // A chapter that declares flat normals (01) shades every face with one normal by definition.
   model.flat_normals = chapter.flat_normals || (has("normals") && options.is("normals", "flat"));
+  if (model.equations == Equations::textured) {
+    // Chapter 11 lights with Blinn-Phong at the object's own exponent.
+    model.blinn_phong = true;
+    model.blinn_scale = 1.0;
+    const std::string& gamma = options.choice("gamma");
+    model.encode_output = gamma != "output_not_encoded" && gamma != "both_wrong";
+  }
   return model;
 }
 
@@ -169,7 +178,8 @@ Vec3 shade_cook_torrance(const LightingModel& model, const SurfacePoint& point, 
     total += light * radiance * factor;
   }
   const Vec3 exposed = total * model.exposure;
-  return srgb_encode(model.tone_map ? reinhard(exposed) : exposed);
+  const Vec3 mapped = model.tone_map ? reinhard(exposed) : exposed;
+  return Vec3(srgb_encode(mapped.x), srgb_encode(mapped.y), srgb_encode(mapped.z));
 }
 
 }  // namespace
@@ -197,8 +207,10 @@ Vec3 shade(const LightingModel& model, const SurfacePoint& point, const Vec3& ca
     if (model.ambient_term == 1) return ambient_part;
     return model.ambient_term == 2 ? light * c : ambient_part + light * c;
   }
-  const bool positioned_lights =
-      model.equations == Equations::attenuation || model.equations == Equations::spot;
+  const bool positioned_lights = model.equations == Equations::attenuation ||
+                                 model.equations == Equations::spot ||
+                                 model.equations == Equations::textured;
+  const Vec3 specular_color = point.specular_color.value_or(c);
   const Vec3 to_camera = direction_of(camera - point.position);
   Vec3 total = ambient_part;
   for (const LightSpec& l : lights) {
@@ -219,9 +231,14 @@ Vec3 shade(const LightingModel& model, const SurfacePoint& point, const Vec3& ca
         const Vec3 r = 2.0 * glm::dot(n, to_light) * n - to_light;
         specular = power(glm::dot(r, to_camera), point.shininess);
       }
-      light += specular * radiance * c;
+      light += specular * radiance * specular_color;
     }
     total += light * factor;
+  }
+  // The emitted light joins the reflected light in linear values; the sum alone is encoded.
+  total += point.emission;
+  if (model.encode_output) {
+    total = Vec3(srgb_encode(total.x), srgb_encode(total.y), srgb_encode(total.z));
   }
   return total;
 }

@@ -121,13 +121,4 @@ Vec3 reinhard(const Vec3& color) {
   return color / (1.0 + luminance);
 }
 
-Vec3 srgb_encode(const Vec3& linear) {
-  Vec3 out;
-  for (int i = 0; i < 3; ++i) {
-    const double x = std::clamp(linear[i], 0.0, 1.0);
-    out[i] = x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1.0 / 2.4) - 0.055;
-  }
-  return out;
-}
-
 }  // namespace shadelab::reference

@@ -1,8 +1,9 @@
 // The microfacet BRDF of chapter 12 in double precision, written from the papers (not from the
 // GLSL): Cook and Torrance 1982's D F G / (4 (N.L)(N.V)) with the GGX (Trowbridge-Reitz)
 // distribution of Walter et al. 2007, the height-correlated Smith masking-shadowing of Heitz
-// 2014, Schlick 1994's Fresnel, a Lambert diffuse; then Reinhard et al. 2002's tone map and the
-// sRGB encode of IEC 61966-2-1. The energy test (tests/unit/energy_test.cpp) integrates it.
+// 2014, Schlick 1994's Fresnel, a Lambert diffuse; then Reinhard et al. 2002's tone map (the
+// sRGB encode is chapter 11's, reference/texture_sampling.hpp). The energy test
+// (tests/unit/energy_test.cpp) integrates the BRDF.
 #pragma once
 
 #include <glm/vec3.hpp>
@@ -66,7 +67,5 @@ Albedo directional_albedo(const Material& m, double n_dot_v, int samples);
 
 // Reinhard et al. 2002's simple global operator on the Rec. 709 luminance Y: c / (1 + Y).
 Vec3 reinhard(const Vec3& color);
-// IEC 61966-2-1 (sRGB): 12.92 x below 0.0031308, 1.055 x^(1/2.4) - 0.055 above.
-Vec3 srgb_encode(const Vec3& linear);
 
 }  // namespace shadelab::reference
