@@ -33,6 +33,9 @@ void set_lights(const shadelab::ShaderProgram& program,
 }
 
 void LitObjects::load(const shadelab::Scene& scene) {
+  // A second setup() (the bench's next view) starts over: the old meshes belong to the old scene.
+  meshes_.clear();
+  normal_matrices_.clear();
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const shadelab::SceneObject& object = scene.objects[i];
     meshes_.emplace_back(with_normals(object.geometry));
