@@ -19,6 +19,7 @@
 #include <random>
 
 #include "03_inverse_transpose/normal_matrix.hpp"
+#include "bench/cook_torrance.hpp"
 #include "bench/frame_timer.hpp"
 #include "bench/machine.hpp"
 #include "10_light_culling/light_lists.hpp"
@@ -63,11 +64,12 @@ struct Task {
 // reference for `reference_chapter`. The view is written to DIR/views/NAME.json first: the
 // reference reads it from there, and a person can re-render any point with the chapter itself.
 Result measure(shadelab::Pipeline& driver, const json& view, const std::string& name,
-               const std::string& reference_chapter, int width, int height, const Config& config) {
+               const std::string& reference_chapter, int width, int height, const Config& config,
+               const fs::path& shaders = {}) {
   const fs::path file = config.out / "views" / (name + ".json");
   fs::create_directories(file.parent_path());
   std::ofstream(file) << view.dump(2);
-  driver.setup(shadelab::load_view(file, driver.schema()));
+  driver.setup(shadelab::load_view(file, driver.schema()), shaders);
   const shadelab::RenderTarget target(width, height);
   Result result;
   result.chapter = reference_chapter;
@@ -290,6 +292,19 @@ Task cut_off_task(const std::string& variant, float epsilon, const std::string& 
           }};
 }
 
+// Chapter 12's grid with one factor of its BRDF replaced by a constant (bench/cook_torrance.hpp).
+Task brdf_term_task(const ShaderVariant& variant, int size, const Config& config) {
+  return {"12_cook_torrance", "brdf_terms: " + variant.label, [=, &config] {
+            shadelab::Pipeline driver("12_cook_torrance");
+            Result r = measure(driver, cook_torrance_view("cook_torrance"),
+                               "brdf_terms_" + variant.folder.filename().string(),
+                               "12_cook_torrance", size, size, config, variant.folder);
+            r.suite = "brdf_terms";
+            r.variant = variant.label;
+            return std::vector<Result>{r};
+          }};
+}
+
 // The three forms of chapter 03's normal matrix, timed on the CPU (it is computed once per object,
 // not per pixel), with the largest angle between the normal it gives and the double-precision
 // inverse-transpose's, over random unit normals.
@@ -370,6 +385,15 @@ std::vector<Task> all_tasks(const Config& config) {
     for (const char* form : {"model", "inverse_transpose", "cofactor"}) {
       tasks.push_back(normal_matrix_task(form, uniform, config));
     }
+  }
+  for (const char* brdf : {"blinn_phong", "cook_torrance"}) {
+    tasks.push_back(
+        chapter_task("brdf", "12_cook_torrance", brdf, cook_torrance_view(brdf), 48, size, config));
+  }
+  const auto& chapter_12 = shadelab::registered_chapter("12_cook_torrance");
+  for (const ShaderVariant& variant :
+       brdf_term_variants(chapter_12.directory, config.out / "brdf_terms")) {
+    tasks.push_back(brdf_term_task(variant, size, config));
   }
   for (const Layout layout : config.layouts) {
     for (const int lights : config.light_counts) {

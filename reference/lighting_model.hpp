@@ -29,6 +29,7 @@ enum class Equations {
   spot,         // 08, 09: every light, attenuated, spots with their cone
   textured,     // 11: spot's lights on textured surfaces with a white Blinn-Phong highlight,
                 // plus emission, encoded to sRGB (reference/texture_sampling.hpp)
+  cook_torrance,  // 12: the lights of `spot`, Cook-Torrance microfacet BRDF, tone map, sRGB
 };
 
 // What the reference needs to know about a chapter, from the chapter itself: what its lesson
@@ -61,6 +62,11 @@ struct LightingModel {
   // cube, a plane or a mesh's own triangles one normal per face is the exact answer.
   bool flat_normals = false;
   bool encode_output = false;  // 11: the output encoded to sRGB (its gamma option)
+  // 12: brdf=blinn_phong (Blinn-Phong at the highlight size of the roughness), tone_map=clamp
+  // (no tone map), and the exposure that scales the light before the tone map.
+  bool blinn_phong_brdf = false;
+  bool tone_map = true;
+  double exposure = 1.0;
 };
 
 // The terms `chapter` computes with `options` in force.

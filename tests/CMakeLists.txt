@@ -29,8 +29,9 @@ foreach(chapter IN LISTS chapters)
     list(APPEND lesson_libraries lesson_${chapter})
   endif()
 endforeach()
-target_link_libraries(unit_tests PRIVATE doctest_main shadelab_common ${lesson_libraries}
-                                         shadelab_warnings)
+# shadelab_reference: chapter 12's energy test integrates the reference's BRDF.
+target_link_libraries(unit_tests PRIVATE doctest_main shadelab_common shadelab_reference
+                                         ${lesson_libraries} shadelab_warnings)
 target_compile_definitions(unit_tests PRIVATE
   SHADELAB_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
   SHADELAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -232,6 +233,7 @@ target_link_libraries(reference_stress PRIVATE doctest_main shadelab_reference s
 target_compile_definitions(reference_stress PRIVATE
   SHADELAB_CH06="$<TARGET_FILE:06_phong>" SHADELAB_CH07="$<TARGET_FILE:07_attenuation>"
   SHADELAB_CH08="$<TARGET_FILE:08_point_and_spot_lights>"
+  SHADELAB_CH12="$<TARGET_FILE:12_cook_torrance>"
   SHADELAB_STRESS_OUT="${TEST_OUTPUT}/stress")
 doctest_discover_tests(reference_stress ADD_LABELS 1 PROPERTIES LABELS "stress;reference")
 

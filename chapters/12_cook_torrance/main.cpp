@@ -1,0 +1,89 @@
+// Chapter 12: physically based shading. A surface is a field of tiny mirrors (microfacets) whose
+// spread is the roughness; Cook and Torrance 1982's BRDF counts the facets that reflect the light
+// towards the eye (D), the share each reflects (F) and the facets the others hide (G). Light
+// intensities are radiance now, the sum is HDR, and a tone map brings it to the display.
+#include <string>
+
+#include "08_point_and_spot_lights/spot.hpp"
+#include "common/app/lesson.hpp"
+#include "common/gpu/texture.hpp"
+#include "common/lighting/light_uniforms.hpp"
+
+namespace {
+
+// The texture units of chapter 11's samplers (11_textures_and_gamma/surface_maps.glsl).
+constexpr int kAlbedoUnit = 0;
+constexpr int kMaterialUnit = 1;  // u_specular_texture: the tiles' specular map, linear data
+
+class CookTorrance final : public shadelab::Lesson {
+ public:
+  void declare(shadelab::OptionSet& options) override {
+    options.add_choice("brdf", {"cook_torrance", "blinn_phong"},
+                       "cook_torrance: GGX D, Smith G, Schlick F and a Lambert diffuse; "
+                       "blinn_phong: chapter 06's lobe at the same highlight size");
+    options.add_choice("tone_map", {"reinhard", "clamp"},
+                       "reinhard: colour / (1 + luminance); clamp: no tone map, values above 1 "
+                       "clip");
+    options.add_number("exposure", 1.0, 0.0, 64.0, "scales the radiance before the tone map");
+  }
+
+  // Materials are the chapter's, not the framework's: a view file's objects take these keys.
+  void declare_object(shadelab::OptionSet& parameters) override {
+    parameters.add_number("roughness", 0.5, 0.0, 1.0,
+                          "microfacet spread: 0 a mirror (alpha clamped at 0.002), 1 fully matte");
+    parameters.add_number("metallic", 0.0, 0.0, 1.0,
+                          "0 a dielectric (F0 = 4%, a diffuse albedo), 1 a metal (F0 = albedo)");
+    // Chapter 11's maps and the uv scale its vertex shader reads (material_maps.glsl).
+    parameters.add_choice("albedo_map", {"none", "tiles"}, "the albedo's texture (times color)");
+    parameters.add_choice("material_map", {"none", "tiles"},
+                          "roughness x (1 - s), metallic x s^2, s from the tiles' specular "
+                          "map");
+    parameters.add_number("uv_scale", 1.0, 0.0, 1e4, "how many times the textures repeat");
+  }
+
+  // Chapter 08's lights: range or classic attenuation, and the spot cone.
+  void declare_light(shadelab::OptionSet& parameters) override {
+    lesson::declare_spot_light(parameters);
+  }
+
+  void setup(shadelab::ShaderLibrary& shaders, const shadelab::Scene& scene) override {
+    program_ =
+        &shaders.program({"11_textures_and_gamma/textured.vert", "cook_torrance.frag", {}});
+    objects_.load(scene);
+    albedo_ = shadelab::Texture(
+        shadelab::read_texture_image(shadelab::texture_path("tiles_albedo.png"), true),
+        shadelab::ColorSpace::srgb);
+    material_ = shadelab::Texture(
+        shadelab::read_texture_image(shadelab::texture_path("tiles_specular.png"), true),
+        shadelab::ColorSpace::linear);
+  }
+
+  void draw(const shadelab::Frame& frame) override {
+    program_->use();  // the setters below act on the program in use
+    program_->set("u_brdf", frame.options.is("brdf", "blinn_phong") ? 1 : 0);
+    program_->set("u_tone_map", frame.options.is("tone_map", "clamp") ? 1 : 0);
+    program_->set("u_exposure", frame.options.number("exposure"));
+    // Chapter 07's ATTENUATION_RANGE: a light with a range fades to 0 there, others classically.
+    program_->set("u_attenuation_mode", 0);
+    program_->set("u_albedo_texture", kAlbedoUnit);
+    program_->set("u_specular_texture", kMaterialUnit);
+    albedo_.bind(kAlbedoUnit, shadelab::TextureFilter::trilinear);
+    material_.bind(kMaterialUnit, shadelab::TextureFilter::trilinear);
+    objects_.draw(*program_, frame);  // u_roughness and u_metallic per object, as declared
+  }
+
+  std::string frame_note(const shadelab::Frame& frame) const override {
+    return "brdf: " + frame.options.choice("brdf") + ", tone map: " +
+           frame.options.choice("tone_map");
+  }
+
+ private:
+  const shadelab::ShaderProgram* program_ = nullptr;
+  lesson::LitObjects objects_;
+  shadelab::Texture albedo_;
+  shadelab::Texture material_;
+};
+
+}  // namespace
+
+SHADELAB_LESSON(CookTorrance)
