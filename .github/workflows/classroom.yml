@@ -1,5 +1,5 @@
 # GitHub Classroom autograding, through Classroom's documented actions: one
-# autograding-command-grader step per chapter (10 points each, 90 in all, fixed here), then
+# autograding-command-grader step per chapter (10 points each, 120 in all, fixed here), then
 # autograding-grading-reporter, which reports the points to Classroom.
 #
 # The student's repository is never trusted: the grader, the solutions and the views come from
@@ -119,6 +119,22 @@ jobs:
           command: upstream/grader/classroom/grade upstream submission 10
           timeout: 10
           max-score: 10
+      - name: Chapter 11_textures_and_gamma
+        id: ch11
+        uses: classroom-resources/autograding-command-grader@v1
+        with:
+          test-name: 11_textures_and_gamma
+          command: upstream/grader/classroom/grade upstream submission 11
+          timeout: 10
+          max-score: 10
+      - name: Chapter 12_cook_torrance
+        id: ch12
+        uses: classroom-resources/autograding-command-grader@v1
+        with:
+          test-name: 12_cook_torrance
+          command: upstream/grader/classroom/grade upstream submission 12
+          timeout: 10
+          max-score: 10
       - name: Autograding Reporter
         uses: classroom-resources/autograding-grading-reporter@v1
         env:
@@ -132,5 +148,7 @@ jobs:
           CH08_RESULTS: "${{ steps.ch08.outputs.result }}"
           CH09_RESULTS: "${{ steps.ch09.outputs.result }}"
           CH10_RESULTS: "${{ steps.ch10.outputs.result }}"
+          CH11_RESULTS: "${{ steps.ch11.outputs.result }}"
+          CH12_RESULTS: "${{ steps.ch12.outputs.result }}"
         with:
-          runners: ch01,ch02,ch03,ch04,ch05,ch06,ch07,ch08,ch09,ch10
+          runners: ch01,ch02,ch03,ch04,ch05,ch06,ch07,ch08,ch09,ch10,ch11,ch12
