@@ -635,6 +635,9 @@ def light_cost(root):
     machine = rows[0]["gl_renderer"]
     svg.text(left, svg.height - 12, f"median frame time at {rows[0]['width']}x{rows[0]['height']}"
              f" (log scales), {machine}, from book/benchmarks/bench.csv", 12, MUTED, "start")
+    return svg.render()
+
+
 # --- chapter 12: GGX against Blinn-Phong at the matched exponent ------------------------------
 
 # book/12_cook_torrance.md's comparison view: roughness 0.15, 0.35 and 0.6 (alpha = roughness^2).
