@@ -8,7 +8,8 @@
 // below 0.002 (Filament's floor, roughness 0.045).
 const float kMinAlpha = 0.002;
 
-// The view files' roughness squared into GGX's alpha (Burley 2012).
+// The "perceptual" roughness of the view files is squared into GGX's alpha (Burley 2012): equal
+// steps of roughness then look like equal steps of blur.
 float ggx_alpha(float roughness) { return max(roughness * roughness, kMinAlpha); }
 
 // TODO(exercise 12): the GGX (Trowbridge-Reitz) normal distribution of Walter et al. 2007,
