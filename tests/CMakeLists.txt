@@ -147,7 +147,7 @@ foreach(chapter IN LISTS chapters)
   add_test(NAME formulas/${chapter}
            COMMAND formula_check --exe $<TARGET_FILE:${chapter}> --chapters-dir ${SHADELAB_CHAPTERS_DIR}
                    --out ${TEST_OUTPUT}/formulas)
-  set_tests_properties(formulas/${chapter} PROPERTIES LABELS "${chapter};unit;formulas")
+  set_tests_properties(formulas/${chapter} PROPERTIES LABELS "${chapter};formulas")
 endforeach()
 
 # --- chapter 09: the std140 layout as the driver sees it, against the C++ offsetof values -------
