@@ -6,30 +6,30 @@
 #include <CLI/CLI.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
-#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstring>
-#include <optional>
-#include <sstream>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <optional>
 #include <random>
+#include <sstream>
 
 #include "03_inverse_transpose/normal_matrix.hpp"
+#include "10_light_culling/light_lists.hpp"
 #include "bench/cook_torrance.hpp"
 #include "bench/frame_timer.hpp"
 #include "bench/machine.hpp"
-#include "10_light_culling/light_lists.hpp"
 #include "bench/many_lights.hpp"
 #include "bench/report.hpp"
 #include "bench/texture_filtering.hpp"
-#include "common/platform/context.hpp"
-#include "common/core/error.hpp"
 #include "common/app/lesson_registry.hpp"
 #include "common/app/pipeline.hpp"
+#include "common/core/error.hpp"
+#include "common/core/json.hpp"
+#include "common/platform/context.hpp"
 #include "reference/error_metrics.hpp"
 #include "reference/reference_render.hpp"
 
@@ -68,7 +68,7 @@ Result measure(shadelab::Pipeline& driver, const json& view, const std::string& 
                const fs::path& shaders = {}) {
   const fs::path file = config.out / "views" / (name + ".json");
   fs::create_directories(file.parent_path());
-  std::ofstream(file) << view.dump(2);
+  std::ofstream(file) << shadelab::json_text(view);
   driver.setup(shadelab::load_view(file, driver.schema()), shaders);
   const shadelab::RenderTarget target(width, height);
   Result result;
@@ -124,7 +124,7 @@ shadelab::View method_view(const json& view, const std::string& method, const fs
                            const shadelab::ViewSchema& schema) {
   json copy = view;
   if (!method.empty()) copy["options"]["method"] = method;
-  return shadelab::parse_view(copy.dump(), file, schema);
+  return shadelab::parse_view(shadelab::json_text(copy, -1), file, schema);
 }
 
 void copy_metrics(Result& r, const shadelab::reference::ErrorMetrics& metrics) {
@@ -204,7 +204,7 @@ Task many_lights_task(Layout layout, int lights, const std::vector<std::string>&
         const json view = many_lights_view(layout, lights, "range");
         const fs::path file = config.out / "views" / ("many_lights_" + name + ".json");
         fs::create_directories(file.parent_path());
-        std::ofstream(file) << view.dump(2);
+        std::ofstream(file) << shadelab::json_text(view);
         const int size = config.many_size;
         const auto model = shadelab::reference::chapter_model(
             chapter_name, chapter.directory, shadelab::Pipeline(chapter_name).schema());

@@ -1,7 +1,5 @@
 #include "bench/texture_filtering.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -9,6 +7,7 @@
 
 #include "common/app/pipeline.hpp"
 #include "common/core/image.hpp"
+#include "common/core/json.hpp"
 #include "common/platform/render_target.hpp"
 
 namespace bench {
@@ -49,7 +48,7 @@ Result texture_filter_result(const std::string& filter, int size, const FrameBud
   std::filesystem::create_directories(out / "views");
   const auto write = [&](const std::string& name, const nlohmann::json& view) {
     const std::filesystem::path file = out / "views" / (name + ".json");
-    std::ofstream(file) << view.dump(2);
+    std::ofstream(file) << shadelab::json_text(view);
     return file;
   };
   const std::filesystem::path view = write("texture_filter_" + filter, receding_checker(filter));

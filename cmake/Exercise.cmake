@@ -11,10 +11,13 @@
 # The grader compiles submissions in its own build directory (grader/exercise_build), which
 # imports the main build's libraries (shadelab-targets.cmake) and replays the same calls from
 # shadelab-exercises.cmake with SHADELAB_EXERCISE_ROOT pointing at a copy of the submission.
-# shadelab_chapter_executable(TARGET NAME DESCRIPTION CHAPTER_DIR SOURCES... LIBRARIES ...):
+# shadelab_chapter_executable(TARGET NAME DESCRIPTION CHAPTER_DIR SOURCES... LIBRARIES ...
+#                             [MAIN_FROM TARGET]):
 # one chapter program, the solution's or an exercise's: what main.cpp is told about its chapter.
+# MAIN_FROM names another program's object library whose main.cpp this one reuses (an exercise
+# in the main build: the same file with the same flags, not compiled twice).
 function(shadelab_chapter_executable target name description chapter_dir)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "" "MAIN_FROM" "SOURCES;LIBRARIES" ${ARGN})
   get_filename_component(chapters_dir ${chapter_dir} DIRECTORY)
   # main.cpp is compiled once, into ${target}_lesson; the executable adds common's main().
   add_library(${target}_lesson OBJECT ${ARG_SOURCES})
@@ -26,7 +29,11 @@ function(shadelab_chapter_executable target name description chapter_dir)
     SHADELAB_CHAPTER_DESCRIPTION="${description}"
     SHADELAB_CHAPTER_DIR="${chapter_dir}"
     SHADELAB_CHAPTERS_DIR="${chapters_dir}")
-  add_executable(${target} $<TARGET_OBJECTS:${target}_lesson>)
+  if(ARG_MAIN_FROM)
+    add_executable(${target} $<TARGET_OBJECTS:${ARG_MAIN_FROM}> $<TARGET_OBJECTS:${target}_lesson>)
+  else()
+    add_executable(${target} $<TARGET_OBJECTS:${target}_lesson>)
+  endif()
   target_link_libraries(${target} PRIVATE shadelab_lesson_main shadelab_common ${ARG_LIBRARIES})
   set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endfunction()
@@ -83,11 +90,18 @@ function(shadelab_add_exercise)
   foreach(dep IN LISTS ARG_USES)
     list(APPEND uses lesson_${dep})
   endforeach()
-  shadelab_chapter_executable(${ARG_NAME}_exercise ${ARG_NAME} "${ARG_DESCRIPTION}"
-                              ${ARG_CHAPTER_DIR} SOURCES ${sources} LIBRARIES ${uses})
   # The probes, built from the same lesson files (the student's where they are the exercise).
   set(lesson_sources ${sources})
   list(REMOVE_ITEM lesson_sources ${ARG_SOURCES})
+  if(TARGET ${ARG_NAME}_lesson)
+    # The main build, where the solution's program is defined: its main.cpp object serves both.
+    shadelab_chapter_executable(${ARG_NAME}_exercise ${ARG_NAME} "${ARG_DESCRIPTION}"
+                                ${ARG_CHAPTER_DIR} SOURCES ${lesson_sources} LIBRARIES ${uses}
+                                MAIN_FROM ${ARG_NAME}_lesson)
+  else()
+    shadelab_chapter_executable(${ARG_NAME}_exercise ${ARG_NAME} "${ARG_DESCRIPTION}"
+                                ${ARG_CHAPTER_DIR} SOURCES ${sources} LIBRARIES ${uses})
+  endif()
   foreach(probe IN LISTS ARG_PROBES)
     get_filename_component(stem ${probe} NAME_WE)
     shadelab_probe_executable(${ARG_NAME}_exercise_${stem} ${probe} ${lesson_sources} ${uses})

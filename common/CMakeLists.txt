@@ -1,6 +1,7 @@
 # The shared framework, in layers; each layer includes only the layers listed before it
 # (tests/layers_check.cmake enforces it), one concept per file:
-#   core/      errors, images and their comparison, child processes (no OpenGL)
+#   core/      errors, images and their comparison, JSON and pattern matching, child processes
+#              (no OpenGL)
 #   platform/  the GL loader, offscreen contexts, the window, render targets
 #   scene/     what a view file describes: options, view, camera, transform, meshes, the scene
 #   gpu/       shader sources and programs, the shader library, meshes on the GPU, the draw loop
@@ -8,7 +9,8 @@
 #   app/       the Lesson interface, the one render pipeline, command line, panel, comparisons
 set(SHADELAB_LAYERS core platform scene gpu lighting app CACHE INTERNAL "common/ layers, in order")
 add_library(shadelab_common STATIC
-  core/error.hpp core/image.cpp core/image_compare.cpp core/subprocess.cpp
+  core/error.hpp core/image.cpp core/image_compare.cpp core/json.cpp core/pattern.cpp
+  core/subprocess.cpp
   platform/gl.cpp platform/gl_loader.hpp
   platform/context.cpp platform/context_osmesa.cpp platform/context_egl.cpp
   platform/window.cpp platform/render_target.cpp

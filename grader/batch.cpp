@@ -1,7 +1,5 @@
 #include "batch.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
@@ -13,6 +11,7 @@
 #include <unistd.h>
 
 #include "common/core/error.hpp"
+#include "common/core/json.hpp"
 #include "common/core/subprocess.hpp"
 #include "digest.hpp"
 #include "reports.hpp"
@@ -63,8 +62,7 @@ void write_no_grade(const fs::path& folder, const std::string& why) {
   const nlohmann::ordered_json report = {{"score", 0},           {"max_score", 0},
                                          {"all_passed", false}, {"error", why},
                                          {"chapters", nlohmann::json::array()}};
-  write_atomically(folder / "report.json",
-                   report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  write_atomically(folder / "report.json", shadelab::json_text(report) + "\n");
   write_atomically(folder / "report.txt", "no grade: " + why + "\n");
 }
 
@@ -194,7 +192,7 @@ int grade_batch(const Paths& paths, const fs::path& self, const BatchRequest& re
     double score = 0.0;
     try {
       const nlohmann::json report =
-          nlohmann::json::parse(read_text(request.out / student / "report.json"));
+          shadelab::parse_json(read_text(request.out / student / "report.json"));
       score = report.at("score").get<double>();
       for (const auto& chapter : report.at("chapters")) {
         scores[chapter.at("chapter").get<std::string>()] = chapter.at("score").get<double>();

@@ -2,20 +2,20 @@
 // One submission: reports in every format under --out, the chosen one on stdout. A batch (a folder
 // of submissions, one per student): each graded by a child grader, in parallel, into a gradebook.
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <thread>
 
+#include "batch.hpp"
 #include "common/core/error.hpp"
+#include "common/core/json.hpp"
 #include "common/core/subprocess.hpp"
+#include "grading.hpp"
+#include "reports.hpp"
 #include "sandbox.hpp"
 #include "staging.hpp"
-#include "grading.hpp"
-#include "batch.hpp"
-#include "reports.hpp"
 
 namespace fs = std::filesystem;
 
@@ -53,7 +53,7 @@ void read_course(const grader::Paths& paths, grader::Request& request,
   nlohmann::json course;
   try {
     std::ifstream in(file);
-    course = nlohmann::json::parse(in);
+    course = shadelab::parse_json(in);
     released = course.at("released").get<std::vector<std::string>>();
     request.students_chapters = course.at("stripped").get<std::vector<std::string>>();
   } catch (const std::exception& error) {

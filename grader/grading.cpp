@@ -1,7 +1,5 @@
 #include "grading.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,14 +9,15 @@
 #include <iterator>
 #include <map>
 #include <optional>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <unistd.h>
 
 #include "common/core/error.hpp"
-#include "common/scene/primitives.hpp"
+#include "common/core/json.hpp"
+#include "common/core/pattern.hpp"
 #include "common/core/subprocess.hpp"
+#include "common/scene/primitives.hpp"
 #include "digest.hpp"
 #include "feedback.hpp"
 #include "mistakes.hpp"
@@ -80,7 +79,7 @@ std::vector<std::string> render_arguments(const fs::path& exe, const fs::path& v
 std::string read_description(const fs::path& view) {
   try {
     std::ifstream in(view);
-    const nlohmann::json json = nlohmann::json::parse(in);
+    const nlohmann::json json = shadelab::parse_json(in);
     if (json.contains("description") && json["description"].is_string()) {
       return json["description"].get<std::string>();
     }
@@ -103,12 +102,11 @@ std::string rename_paths(std::string text, const std::vector<std::pair<fs::path,
 }
 
 std::string first_error_line(const std::string& output) {
-  static const std::regex error(R"(^(.*?:\d+:\d+: (fatal )?error: .*)$)");
+  static const shadelab::Pattern error(R"(^(.*?:\d+:\d+: (fatal )?error: .*)$)");
   std::istringstream lines(output);
   std::string line;
-  std::smatch match;
   while (std::getline(lines, line)) {
-    if (std::regex_match(line, match, error)) return match[1].str();
+    if (const auto match = error.match(line)) return (*match)[1];
   }
   return "the build failed";
 }
@@ -157,7 +155,7 @@ std::pair<std::string, std::vector<fs::path>> relocate_view(
   std::ifstream in(view);
   nlohmann::ordered_json json;
   try {
-    json = nlohmann::ordered_json::parse(in);
+    json = shadelab::parse_ordered_json(in);
   } catch (const std::exception& error) {
     throw shadelab::Error(view.string() + ": not a JSON view file: " + error.what());
   }
@@ -173,7 +171,7 @@ std::pair<std::string, std::vector<fs::path>> relocate_view(
       meshes.push_back(fs::weakly_canonical(file));
     }
   }
-  return {json.dump(2) + "\n", meshes};
+  return {shadelab::json_text(json) + "\n", meshes};
 }
 
 void write_file(const fs::path& path, const std::string& text) {
@@ -318,7 +316,7 @@ class Grader {
     if (!fs::exists(file)) return checks;
     try {
       std::ifstream in(file);
-      const nlohmann::json json = nlohmann::json::parse(in);
+      const nlohmann::json json = shadelab::parse_json(in);
       for (const auto& item : json.at("checks")) {
         // A program of the main build, or ({exercise_build}/...) of this submission's own
         // C++ build: a probe built from the student's files.
@@ -804,7 +802,7 @@ std::vector<View> views_to_grade(const Paths& paths, const std::vector<std::stri
 }
 
 std::vector<std::string> chapters_built_on(const Paths& paths, const std::string& chapter) {
-  static const std::regex uses(R"(^\s*USES\s+([^)]*))");
+  static const shadelab::Pattern uses(R"(^\s*USES\s+([^)]*))");
   std::set<std::string> found;
   std::vector<std::string> todo = {chapter};
   while (!todo.empty()) {
@@ -812,9 +810,9 @@ std::vector<std::string> chapters_built_on(const Paths& paths, const std::string
     todo.pop_back();
     std::ifstream in(file);
     for (std::string line; std::getline(in, line);) {
-      std::smatch match;
-      if (!std::regex_search(line, match, uses)) continue;
-      std::istringstream names(match[1].str());
+      const auto match = uses.search(line);
+      if (!match) continue;
+      std::istringstream names((*match)[1]);
       for (std::string name; names >> name;) {
         if (name.size() > 3 && name < chapter && found.insert(name).second) todo.push_back(name);
       }

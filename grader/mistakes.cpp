@@ -1,10 +1,9 @@
 #include "mistakes.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <fstream>
 
 #include "common/core/error.hpp"
+#include "common/core/json.hpp"
 
 namespace grader {
 
@@ -14,7 +13,7 @@ std::vector<KnownMistake> known_mistakes(const Paths& paths, const std::string& 
   if (!in) return {};
   std::vector<KnownMistake> mistakes;
   try {
-    const nlohmann::json json = nlohmann::json::parse(in);
+    const nlohmann::json json = shadelab::parse_json(in);
     for (const auto& item : json.at("mutations")) {
       if (!item.value("grader", false) || item.at("kind") != "mistake") continue;
       mistakes.push_back({chapter, item.at("file"), item.at("find"), item.at("replace"),

@@ -1,7 +1,5 @@
 #include "reports.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +8,7 @@
 #include <sstream>
 
 #include "common/core/error.hpp"
+#include "common/core/json.hpp"
 
 namespace grader {
 namespace {
@@ -391,12 +390,9 @@ std::string render_report(const Report& report, Format format, bool show_hidden,
     case Format::text:
       return text_report(report, show_hidden);
     case Format::json:
-      return json_report(report, show_hidden).dump(2, ' ', false, Json::error_handler_t::replace) +
-             "\n";
+      return shadelab::json_text(json_report(report, show_hidden)) + "\n";
     case Format::gradescope:
-      return gradescope_report(report, show_hidden, hidden_visibility)
-                 .dump(2, ' ', false, Json::error_handler_t::replace) +
-             "\n";
+      return shadelab::json_text(gradescope_report(report, show_hidden, hidden_visibility)) + "\n";
     case Format::junit:
       return junit_report(report, show_hidden);
     case Format::html:

@@ -197,7 +197,7 @@ void give_to_sandbox(const fs::path& path) {
 
 std::string sandbox_problem() {
   static const std::string problem = [] {
-    const char* why_it_matters =
+    const std::string why_it_matters =
         "\nThe grader runs every student program in a bubblewrap sandbox and will not run "
         "untrusted code without one. Students grading their own work can pass --no-sandbox.";
     shadelab::ProcessLimits limits;

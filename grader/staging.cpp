@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <fstream>
 #include <iterator>
-#include <regex>
 #include <sstream>
 
 #include "common/core/error.hpp"
+#include "common/core/pattern.hpp"
 
 namespace grader {
 namespace {
@@ -17,9 +17,9 @@ constexpr std::uintmax_t kMaxFileBytes = 1U << 20;
 
 // The number NN of a folder named NN_name, or -1.
 int chapter_number(const std::string& name) {
-  static const std::regex pattern(R"(^(\d\d)_\w+$)");
-  std::smatch match;
-  return std::regex_match(name, match, pattern) ? std::stoi(match[1].str()) : -1;
+  static const shadelab::Pattern pattern(R"(^(\d\d)_\w+$)");
+  const auto match = pattern.match(name);
+  return match ? std::stoi((*match)[1]) : -1;
 }
 
 std::string kind_of(const fs::file_status& status) {
@@ -41,14 +41,14 @@ std::string read_bytes(const fs::path& file) {
 // Checks every #include of a staged file; returns "" or the first problem as FILE:LINE: ....
 std::string check_includes(const std::string& text, const fs::path& shown, int own_number,
                            bool is_cpp) {
-  static const std::regex include(R"(^\s*#\s*include\s*[<"]([^">]*)[">])");
+  static const shadelab::Pattern include(R"(^\s*#\s*include\s*[<"]([^">]*)[">])");
   std::istringstream lines(text);
   int number = 0;
   for (std::string line; std::getline(lines, line);) {
     ++number;
-    std::smatch match;
-    if (!std::regex_search(line, match, include)) continue;
-    const fs::path name = match[1].str();
+    const auto match = include.search(line);
+    if (!match) continue;
+    const fs::path name = (*match)[1];
     const std::string where = shown.string() + ":" + std::to_string(number) + ": #include \"" +
                               name.string() + "\" ";
     if (name.is_absolute()) {
@@ -143,27 +143,21 @@ std::vector<fs::path> exported_build_files(const fs::path& binary_dir,
   const fs::path targets = binary_dir / "shadelab-targets.cmake";
   std::vector<fs::path> files = {targets, binary_dir / "shadelab-exercises.cmake"};
   const std::string text = read_bytes(targets);
-  static const std::regex location(R"re(IMPORTED_LOCATION\w* "([^"]+)")re");
-  static const std::regex includes(R"re(INTERFACE_INCLUDE_DIRECTORIES "([^"]+)")re");
-  static const std::regex lesson(R"(^liblesson_(\d\d_\w+)\.a$)");
+  static const shadelab::Pattern location(R"re(IMPORTED_LOCATION\w* "([^"]+)")re");
+  static const shadelab::Pattern includes(R"re(INTERFACE_INCLUDE_DIRECTORIES "([^"]+)")re");
+  static const shadelab::Pattern lesson(R"(^liblesson_(\d\d_\w+)\.a$)");
   const std::string binary = binary_dir.string();
   auto keep = [&](const fs::path& path) {
     if (path.string().rfind(binary, 0) != 0 || !fs::exists(path)) return;
-    std::smatch match;
-    const std::string name = path.filename().string();
-    if (std::regex_match(name, match, lesson) &&
-        std::find(earlier.begin(), earlier.end(), match[1].str()) == earlier.end()) {
+    const auto match = lesson.match(path.filename().string());
+    if (match && std::find(earlier.begin(), earlier.end(), (*match)[1]) == earlier.end()) {
       return;  // a lesson library that is not an earlier chapter's: the answers are in it
     }
     if (std::find(files.begin(), files.end(), path) == files.end()) files.push_back(path);
   };
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), location);
-       it != std::sregex_iterator(); ++it) {
-    keep((*it)[1].str());
-  }
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), includes);
-       it != std::sregex_iterator(); ++it) {
-    std::istringstream list((*it)[1].str());
+  for (const auto& found : location.search_all(text)) keep(found[1]);
+  for (const auto& found : includes.search_all(text)) {
+    std::istringstream list(found[1]);
     for (std::string dir; std::getline(list, dir, ';');) keep(dir);
   }
   return files;

@@ -2,8 +2,6 @@
 
 #include <glm/geometric.hpp>
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -12,6 +10,7 @@
 #include <utility>
 
 #include "common/core/error.hpp"
+#include "common/core/json.hpp"
 #include "reference/microfacet.hpp"
 #include "reference/texture_sampling.hpp"
 
@@ -57,7 +56,7 @@ ChapterModel chapter_model(const std::string& name, const std::filesystem::path&
       "spot, textured, cook_torrance}";
   nlohmann::json reference;
   try {
-    reference = nlohmann::json::parse(in).at("reference");
+    reference = parse_json(in).at("reference");
   } catch (const nlohmann::json::exception& error) {
     throw Error(file.string() + ": no " + expected + " (" + error.what() + ")");
   }

@@ -4,8 +4,6 @@
 // way to float images (written as PFM next to --out, shaded output whatever the view asks) and
 // fails on any difference. Tiles of 8 pixels, so that a 128-pixel image has many.
 //   culling_check --out DIR VIEW.json...
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -17,6 +15,7 @@
 
 #include "common/app/pipeline.hpp"
 #include "common/core/error.hpp"
+#include "common/core/json.hpp"
 #include "common/platform/context.hpp"
 
 using namespace shadelab;
@@ -76,7 +75,7 @@ Image render_with(Pipeline& driver, nlohmann::json view, const std::string& meth
   view["options"]["method"] = method;
   view["options"]["output"] = "shaded";
   view["options"]["tile_size"] = 8;
-  driver.setup(parse_view(view.dump(), name, driver.schema()));
+  driver.setup(parse_view(shadelab::json_text(view, -1), name, driver.schema()));
   const RenderTarget target(kSize, kSize);
   driver.render(target);
   return target.read();
@@ -110,7 +109,7 @@ int main(int argc, char** argv) {
     views.emplace_back("generated_4096_lights", generated_4096_view());
     for (int i = 3; i < argc; ++i) {
       std::ifstream file(argv[i]);
-      views.emplace_back(fs::path(argv[i]).stem().string(), nlohmann::json::parse(file));
+      views.emplace_back(fs::path(argv[i]).stem().string(), shadelab::parse_json(file));
     }
     const auto context = make_offscreen_context(Backend::automatic);
     bool ok = true;

@@ -16,7 +16,6 @@
 // come from the chapter itself (its --describe), as in every program of the chapter.
 #include <CLI/CLI.hpp>
 #include <glm/geometric.hpp>
-#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <filesystem>
@@ -27,6 +26,7 @@
 #include <vector>
 
 #include "common/core/error.hpp"
+#include "common/core/json.hpp"
 #include "common/gpu/parameter_uniforms.hpp"
 #include "common/gpu/shader_program.hpp"
 #include "common/gpu/shader_source.hpp"
@@ -140,7 +140,7 @@ int main(int argc, char** argv) {
     const reference::ChapterModel chapter = reference::ask_chapter(exe);
     const fs::path file = chapters_dir / chapter.name / "chapter.json";
     std::ifstream in(file);
-    const Json formulas = Json::parse(in).at("formulas");
+    const Json formulas = shadelab::parse_json(in).at("formulas");
     const auto includes = formulas.at("include").get<std::vector<std::string>>();
     const auto glsl = formulas.value("glsl", std::string());
     std::vector<Case> cases;

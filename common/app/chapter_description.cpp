@@ -1,8 +1,7 @@
 #include "common/app/chapter_description.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include "common/core/error.hpp"
+#include "common/core/json.hpp"
 
 namespace shadelab {
 namespace {
@@ -72,17 +71,17 @@ OptionSet from_json(const json& specs) {
 }  // namespace
 
 std::string describe_chapter(const ChapterDescription& chapter) {
-  return json{{"chapter", chapter.name},
-              {"directory", chapter.directory.string()},
-              {"options", to_json(chapter.schema.options)},
-              {"object_parameters", to_json(chapter.schema.object)},
-              {"light_parameters", to_json(chapter.schema.light)}}
-      .dump(1);
+  return json_text(json{{"chapter", chapter.name},
+                        {"directory", chapter.directory.string()},
+                        {"options", to_json(chapter.schema.options)},
+                        {"object_parameters", to_json(chapter.schema.object)},
+                        {"light_parameters", to_json(chapter.schema.light)}},
+                   1);
 }
 
 ChapterDescription parse_chapter_description(const std::string& text, const std::string& source) {
   try {
-    const json root = json::parse(text);
+    const json root = parse_json(text);
     ChapterDescription chapter;
     chapter.name = root.at("chapter").get<std::string>();
     chapter.directory = root.at("directory").get<std::string>();

@@ -3,21 +3,19 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
-#include <regex>
 
 #include "common/core/error.hpp"
+#include "common/core/pattern.hpp"
 
 namespace shadelab {
 
 void parse_size(const std::string& text, const std::string& flag, int& width, int& height) {
-  static const std::regex pattern(R"((\d{1,9})x(\d{1,9}))");
-  std::smatch match;
+  static const Pattern pattern(R"((\d{1,9})x(\d{1,9}))");
   const std::string limit = std::to_string(kMaxImageSide);
-  if (!std::regex_match(text, match, pattern)) {
-    throw UsageError(flag + " must look like 256x256, got '" + text + "'");
-  }
-  const long w = std::stol(match[1].str());
-  const long h = std::stol(match[2].str());
+  const auto match = pattern.match(text);
+  if (!match) throw UsageError(flag + " must look like 256x256, got '" + text + "'");
+  const long w = std::stol((*match)[1]);
+  const long h = std::stol((*match)[2]);
   if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide) {
     throw UsageError(flag + " must be 1 to " + limit + " pixels a side, got '" + text + "'");
   }

@@ -4,12 +4,13 @@
 
 #include <array>
 #include <fstream>
-#include <regex>
+#include <optional>
 #include <sstream>
 #include <utility>
 #include <vector>
 
 #include "common/core/error.hpp"
+#include "common/core/pattern.hpp"
 
 namespace shadelab {
 namespace {
@@ -59,23 +60,24 @@ GLuint compile(GLenum stage, const ShaderSource& source) {
 
 std::string explain_shader_log(const std::string& log, const ShaderSource& source) {
   // Mesa: "0:12(5): error: ...". NVIDIA: "0(12) : error C0000: ...".
-  static const std::regex mesa(R"(^\s*(\d+):(\d+)\(\d+\):\s*(.*)$)");
-  static const std::regex nvidia(R"(^\s*(\d+)\((\d+)\)\s*:\s*(.*)$)");
+  static const Pattern mesa(R"(^\s*(\d+):(\d+)\(\d+\):\s*(.*)$)");
+  static const Pattern nvidia(R"(^\s*(\d+)\((\d+)\)\s*:\s*(.*)$)");
   std::istringstream lines(log);
   std::string line;
   std::string out;  // first line: the first message with its file and line, for one-line reports
   while (std::getline(lines, line)) {
     if (line.empty()) continue;
-    std::smatch match;
-    if (std::regex_match(line, match, mesa) || std::regex_match(line, match, nvidia)) {
+    std::optional<Pattern::Groups> match = mesa.match(line);
+    if (!match) match = nvidia.match(line);
+    if (match) {
       // The driver numbers the lines of the one string it was given; the origins say which
       // file and line each came from.
-      const auto expanded = std::stoul(match[2].str());
+      const auto expanded = std::stoul((*match)[2]);
       if (expanded >= 1 && expanded <= source.origins.size()) {
         const ShaderSource::Origin origin = source.origins[expanded - 1];
         const auto& path = source.files[static_cast<std::size_t>(origin.file)];
         const int number = origin.line;
-        out += path.string() + ":" + std::to_string(number) + ": " + match[3].str() + "\n";
+        out += path.string() + ":" + std::to_string(number) + ": " + (*match)[3] + "\n";
         const std::string code = source_line(path, number);
         if (!code.empty()) out += "    " + std::to_string(number) + " | " + code + "\n";
         continue;
@@ -116,13 +118,9 @@ ShaderProgram::ShaderProgram(const ShaderSource& vertex, const ShaderSource& fra
            fragment.files.front().filename().string();
   // Every `uniform TYPE name` in the sources, active or not (a uniform block has no name after
   // its block name, so its members are not listed: they are set through the buffer).
-  static const std::regex declaration(
-      R"(\buniform\s+(?:(?:lowp|mediump|highp)\s+)?\w+\s+(\w+))");
+  static const Pattern declaration(R"(\buniform\s+(?:(?:lowp|mediump|highp)\s+)?\w+\s+(\w+))");
   for (const std::string* text : {&vertex.text, &fragment.text}) {
-    for (auto it = std::sregex_iterator(text->begin(), text->end(), declaration);
-         it != std::sregex_iterator(); ++it) {
-      declared_.insert((*it)[1].str());
-    }
+    for (const Pattern::Groups& found : declaration.search_all(*text)) declared_.insert(found[1]);
   }
 
   GLint count = 0;

@@ -1,7 +1,6 @@
 #include "common/scene/view.hpp"
 
 #include <glm/geometric.hpp>
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +10,7 @@
 #include <utility>
 
 #include "common/core/error.hpp"
+#include "common/core/json.hpp"
 #include "common/scene/primitives.hpp"
 
 namespace shadelab {
@@ -301,7 +301,7 @@ void read_options(const Json& json, const fs::path& file, const OptionSet& set, 
 View parse_view(const std::string& text, const fs::path& file, const ViewSchema& schema) {
   Json json;
   try {
-    json = Json::parse(text);
+    json = parse_json(text);
   } catch (const Json::parse_error& error) {
     // Turn the byte offset into line:column, which is what an editor can jump to.
     const std::size_t byte = std::min<std::size_t>(error.byte, text.size());
@@ -416,7 +416,7 @@ std::string view_to_json(const View& view) {
   if (view.split) {
     json["options"][view.split->option] = {to_json(view.split->left), to_json(view.split->right)};
   }
-  return json.dump(2) + "\n";
+  return json_text(json) + "\n";
 }
 
 }  // namespace shadelab
