@@ -20,7 +20,7 @@ include(Warnings)
 include(Glad)
 include(Chapter)
 include(Exercise)
-include(Precompiled)
+include(CompileTime)
 
 set(SHADELAB_CHAPTERS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/chapters)
 
@@ -31,7 +31,7 @@ add_subdirectory(chapters)
 add_subdirectory(grader)
 add_subdirectory(tests)
 add_subdirectory(bench)
-shadelab_precompile_targets(${CMAKE_CURRENT_SOURCE_DIR})
+shadelab_speed_up_targets(${CMAKE_CURRENT_SOURCE_DIR})
 
 # What the grader's separate build of submitted C++ needs from this one: the compiled framework
 # and solution libraries, and the exercise definitions (see cmake/Exercise.cmake).

@@ -1,4 +1,4 @@
-// The headers precompiled once for every C++ target of ours (cmake/Precompiled.cmake): the C++20
+// The headers precompiled once for every C++ target of ours (cmake/CompileTime.cmake): the C++20
 // standard library and GLM, which most units include and which cost a unit about a second to
 // parse each time. Only third-party headers belong here, never one of ours (a change to it would
 // rebuild everything), and nothing that depends on a macro a target defines.

@@ -13,12 +13,11 @@
 #include "07_attenuation/attenuation.hpp"
 #include "08_point_and_spot_lights/spot.hpp"
 #include "09_light_structs/light_buffer.hpp"
+#include "tests/unit/near.hpp"
 
 namespace {
 
-bool near(const glm::vec3& a, const glm::vec3& b, float eps = 1e-5F) {
-  return glm::length(a - b) <= eps;
-}
+using unit::near;
 
 // A light's parameters as chapter 08 (and so 09) declares them, at their defaults.
 shadelab::Options spot_parameters() {

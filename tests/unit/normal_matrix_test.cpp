@@ -9,12 +9,11 @@
 #include <initializer_list>
 
 #include "common/scene/transform.hpp"
+#include "tests/unit/near.hpp"
 
 namespace {
 
-bool near(const glm::vec3& a, const glm::vec3& b, float eps = 1e-5F) {
-  return glm::length(a - b) <= eps;
-}
+using unit::near;
 
 }  // namespace
 

@@ -6,14 +6,13 @@
 #include "02_smooth_normals/vertex_normals.hpp"
 #include "common/scene/obj_loader.hpp"
 #include "common/scene/primitives.hpp"
+#include "tests/unit/near.hpp"
 
 using lesson::NormalWeighting;
 
 namespace {
 
-bool near(const glm::vec3& a, const glm::vec3& b, float eps = 1e-5F) {
-  return glm::length(a - b) <= eps;
-}
+using unit::near;
 
 }  // namespace
 

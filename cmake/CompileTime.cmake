@@ -1,0 +1,78 @@
+# Compile time. A clean build of a fresh clone has to stay short on a 2-core machine (issue 10:
+# under 2 minutes), and most of a unit's compile here is GCC parsing the same headers again: the
+# C++20 standard library and GLM, about a second per unit over some 150 units. Two remedies,
+# both applied by shadelab_speed_up_targets() to every target, so a new chapter gets them
+# without a line of its own:
+#
+# - A precompiled header (cmake/precompiled.hpp), built once and reused by every C++ target:
+#   chapters/05_lambert/main.cpp compiles in 0.95 s instead of 1.97 s. nlohmann/json and CLI11
+#   stay out: their cost is instantiating templates, which precompiling does not save, and a
+#   larger header costs the units that do not use them (measured). GCC only: the clang build
+#   (CI's portability build) compiles without, so a unit that forgets an include fails there
+#   instead of working by accident.
+# - Unity batches for the targets of four units or more (the framework, the reference, the
+#   grader, the bench, the unit tests): a batch of SHADELAB_UNITY_BATCH files is compiled as one unit, so
+#   its headers and their templates are compiled once per batch. Framework developers who edit
+#   common/ all day may prefer -DSHADELAB_UNITY=OFF: one edited file then recompiles alone.
+#
+# Both change how the code is compiled, never what it computes: the test suite passes either way.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(default ON)
+else()
+  set(default OFF)
+endif()
+option(SHADELAB_PCH "Precompile the standard library and GLM headers" ${default})
+option(SHADELAB_UNITY "Compile the framework, reference, grader and bench in unity batches" ON)
+set(SHADELAB_UNITY_BATCH 8 CACHE STRING "Source files per unity batch")
+
+if(SHADELAB_PCH)
+  # The target that owns the precompiled header; the others reuse it, so it is built once.
+  add_library(shadelab_precompiled OBJECT ${CMAKE_CURRENT_LIST_DIR}/precompiled.cpp)
+  # Compiled with the flags of the targets that reuse it: GCC refuses a header precompiled with
+  # other ones (-Wpedantic, for one, changes a predefined macro).
+  target_link_libraries(shadelab_precompiled PRIVATE glm::glm shadelab_warnings)
+  target_precompile_headers(shadelab_precompiled PRIVATE ${CMAKE_CURRENT_LIST_DIR}/precompiled.hpp)
+endif()
+
+# shadelab_speed_up_targets(DIR): the precompiled header and unity batches for every C++ target
+# defined under DIR. Units of one batch share a scope: two files of a target must not define the
+# same name in their anonymous namespaces. A unit compiled with other optimisation flags (the CLI11 units' -O0) cannot
+# use the header and is left out of both.
+function(shadelab_speed_up_targets dir)
+  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(target IN LISTS targets)
+    get_target_property(type ${target} TYPE)
+    get_target_property(sources ${target} SOURCES)
+    if(target STREQUAL "shadelab_precompiled" OR type STREQUAL "INTERFACE_LIBRARY"
+       OR type STREQUAL "UTILITY" OR NOT sources MATCHES "[.]cpp")
+      continue()
+    endif()
+    set(own_units 0)
+    foreach(source IN LISTS sources)
+      if(NOT source MATCHES "[.]cpp$")
+        continue()
+      endif()
+      if(NOT IS_ABSOLUTE ${source})
+        set(source ${dir}/${source})
+      endif()
+      get_source_file_property(options ${source} DIRECTORY ${dir} COMPILE_OPTIONS)
+      if(options MATCHES "-O0")
+        set_source_files_properties(${source} DIRECTORY ${dir} PROPERTIES
+                                    SKIP_PRECOMPILE_HEADERS ON SKIP_UNITY_BUILD_INCLUSION ON)
+      else()
+        math(EXPR own_units "${own_units} + 1")
+      endif()
+    endforeach()
+    if(SHADELAB_PCH)
+      target_precompile_headers(${target} REUSE_FROM shadelab_precompiled)
+    endif()
+    if(SHADELAB_UNITY AND own_units GREATER 3)
+      set_target_properties(${target} PROPERTIES UNITY_BUILD ON
+                                                 UNITY_BUILD_BATCH_SIZE ${SHADELAB_UNITY_BATCH})
+    endif()
+  endforeach()
+  get_property(subdirectories DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
+  foreach(subdirectory IN LISTS subdirectories)
+    shadelab_speed_up_targets(${subdirectory})
+  endforeach()
+endfunction()
