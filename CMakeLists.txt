@@ -29,8 +29,10 @@ add_subdirectory(common)
 add_subdirectory(reference)
 add_subdirectory(chapters)
 add_subdirectory(grader)
-add_subdirectory(tests)
+# The bench before the tests: its one large unit then compiles beside the test programs instead
+# of alone at the end of a clean build.
 add_subdirectory(bench)
+add_subdirectory(tests)
 shadelab_speed_up_targets(${CMAKE_CURRENT_SOURCE_DIR})
 
 # What the grader's separate build of submitted C++ needs from this one: the compiled framework

@@ -11,9 +11,9 @@
 #   (CI's portability build) compiles without, so a unit that forgets an include fails there
 #   instead of working by accident.
 # - Unity batches for the targets of four units or more (the framework, the reference, the
-#   grader, the bench, the unit tests): a batch of SHADELAB_UNITY_BATCH files is compiled as one unit, so
-#   its headers and their templates are compiled once per batch. Framework developers who edit
-#   common/ all day may prefer -DSHADELAB_UNITY=OFF: one edited file then recompiles alone.
+#   grader, the bench, the unit tests): a batch of SHADELAB_UNITY_BATCH files is compiled as one
+#   unit, so its headers and their templates are compiled once per batch. Framework developers who edit
+#   common/ all day may prefer -DSHADELAB_UNITY=OFF: an edited file then recompiles alone.
 #
 # Both change how the code is compiled, never what it computes: the test suite passes either way.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -34,10 +34,20 @@ if(SHADELAB_PCH)
   target_precompile_headers(shadelab_precompiled PRIVATE ${CMAKE_CURRENT_LIST_DIR}/precompiled.hpp)
 endif()
 
+# shadelab_compile_unoptimised(FILE...): units of the current directory that are mostly CLI11
+# and file handling (command lines, test drivers). CLI11 is header-only and its templates are
+# slow to optimise and to describe in debug information; parsing a command line takes
+# microseconds either way. tests/golden_check.cpp: 11.4 s at -O2 -g1, 7.4 s at -O0 -g1, 5.5 s at
+# -O0 without debug information (GCC 12). Debug builds keep their debug information.
+function(shadelab_compile_unoptimised)
+  set_source_files_properties(${ARGN} PROPERTIES
+                              COMPILE_OPTIONS "-O0;$<$<NOT:$<CONFIG:Debug>>:-g0>")
+endfunction()
+
 # shadelab_speed_up_targets(DIR): the precompiled header and unity batches for every C++ target
 # defined under DIR. Units of one batch share a scope: two files of a target must not define the
-# same name in their anonymous namespaces. A unit compiled with other optimisation flags (the CLI11 units' -O0) cannot
-# use the header and is left out of both.
+# same name in their anonymous namespaces. The unoptimised units cannot use a header precompiled
+# with -O2 and are left out of both.
 function(shadelab_speed_up_targets dir)
   get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
   foreach(target IN LISTS targets)

@@ -41,9 +41,8 @@ set_source_files_properties(${IMGUI_OPENGL3_BACKEND} PROPERTIES
 add_library(shadelab_lesson_main STATIC app/lesson_main.cpp)
 target_link_libraries(shadelab_lesson_main PRIVATE shadelab_common shadelab_warnings)
 
-# Command-line parsing is CLI11, header-only and slow to optimise: compiled without optimisation
-# it builds several times faster, and parsing a command line takes microseconds either way.
-set_source_files_properties(app/command_line.cpp PROPERTIES COMPILE_OPTIONS -O0)
+# Command-line parsing is CLI11: slow to compile, fast to run either way (cmake/CompileTime.cmake).
+shadelab_compile_unoptimised(app/command_line.cpp)
 
 # The lit chapters' plumbing builds on what chapters 02 and 03 teach (smooth normals for meshes
 # that have none, the inverse-transpose), so it links their solution libraries: a chapter from

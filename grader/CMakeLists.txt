@@ -2,7 +2,7 @@
 # child processes with limits, and compares them with the golden-test metric.
 add_executable(shadelab_grade grade_main.cpp grading.cpp reports.cpp sandbox.cpp staging.cpp
                               batch.cpp feedback.cpp mistakes.cpp)
-set_source_files_properties(grade_main.cpp PROPERTIES COMPILE_OPTIONS -O0)  # CLI11: see common/
+shadelab_compile_unoptimised(grade_main.cpp)  # CLI11 (cmake/CompileTime.cmake)
 target_link_libraries(shadelab_grade PRIVATE shadelab_common CLI11::CLI11 shadelab_warnings)
 target_compile_definitions(shadelab_grade PRIVATE
   SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SHADELAB_BINARY_DIR="${CMAKE_BINARY_DIR}")

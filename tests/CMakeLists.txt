@@ -11,10 +11,9 @@ set(TEST_OUTPUT ${CMAKE_BINARY_DIR}/test-output)
 add_executable(golden_check golden_check.cpp)
 target_link_libraries(golden_check PRIVATE shadelab_common CLI11::CLI11 shadelab_warnings)
 add_executable(image_check image_check.cpp)
-# These tools' own code is CLI11 parsing and file handling: built without optimisation, as
-# common/app/command_line.cpp is (see there), they compile several times faster.
-set_source_files_properties(golden_check.cpp image_check.cpp reference_check.cpp formula_check.cpp
-                            PROPERTIES COMPILE_OPTIONS -O0)
+# These tools' own code is CLI11 parsing and file handling: compiled unoptimised, as
+# common/app/command_line.cpp is (cmake/CompileTime.cmake), they build about twice as fast.
+shadelab_compile_unoptimised(golden_check.cpp image_check.cpp reference_check.cpp formula_check.cpp)
 target_link_libraries(image_check PRIVATE shadelab_common CLI11::CLI11 shadelab_warnings)
 
 get_property(chapters GLOBAL PROPERTY SHADELAB_CHAPTERS)
