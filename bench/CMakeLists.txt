@@ -7,7 +7,7 @@ foreach(chapter IN LISTS chapters)
   list(APPEND lessons ${chapter}_lesson)
 endforeach()
 target_link_libraries(shadelab_bench PRIVATE ${lessons} lesson_10_light_culling shadelab_reference
-                                             CLI11::CLI11 shadelab_warnings)
+                                             shadelab_warnings)
 set_target_properties(shadelab_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 # The bench runs and writes its CSV and a non-empty SVG (one frame per variant: no timing here).

@@ -3,7 +3,6 @@
 // bench.svg (time against error, one point per variant). Every chapter renders in-process through
 // common/app/pipeline.hpp, so a frame time is a frame time, not a process start.
 //   shadelab_bench [CHAPTER...] [--quick | --smoke] [--out DIR]
-#include <CLI/CLI.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -27,6 +26,7 @@
 #include "bench/texture_filtering.hpp"
 #include "common/app/lesson_registry.hpp"
 #include "common/app/pipeline.hpp"
+#include "common/core/arguments.hpp"
 #include "common/core/error.hpp"
 #include "common/core/json.hpp"
 #include "common/platform/context.hpp"
@@ -440,16 +440,17 @@ bool selected(const std::string& chapter, const std::vector<std::string>& wanted
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app("Times the chapters' technique variants and measures their error");
+  shadelab::Arguments app("Times the chapters' technique variants and measures their error",
+                          "shadelab bench");
   std::vector<std::string> chapters;
   bool quick = false;
   bool smoke = false;
   std::string out = "build/bench";
-  app.add_option("chapters", chapters, "only these chapters (05, 5 or 05_lambert)");
-  app.add_flag("--quick", quick, "fewer sizes and frames (under a minute)");
-  app.add_flag("--smoke", smoke, "one frame per variant at small sizes (for the tests)");
-  app.add_option("--out", out, "where bench.csv, bench.svg and the views go");
-  CLI11_PARSE(app, argc, argv);
+  app.option("chapters", chapters, "only these chapters (05, 5 or 05_lambert)");
+  app.flag("--quick", quick, "fewer sizes and frames (under a minute)");
+  app.flag("--smoke", smoke, "one frame per variant at small sizes (for the tests)");
+  app.option("--out", out, "where bench.csv, bench.svg and the views go");
+  if (const auto done = app.parse(argc, argv)) return *done;
   try {
     Config config;
     config.out = out;

@@ -34,11 +34,11 @@ if(SHADELAB_PCH)
   target_precompile_headers(shadelab_precompiled PRIVATE ${CMAKE_CURRENT_LIST_DIR}/precompiled.hpp)
 endif()
 
-# shadelab_compile_unoptimised(FILE...): units of the current directory that are mostly CLI11
-# and file handling (command lines, test drivers). CLI11 is header-only and its templates are
+# shadelab_compile_unoptimised(FILE...): units of the current directory that are CLI11 and no
+# work worth optimising (common/core/arguments.cpp). CLI11 is header-only and its templates are
 # slow to optimise and to describe in debug information; parsing a command line takes
-# microseconds either way. tests/golden_check.cpp: 11.4 s at -O2 -g1, 7.4 s at -O0 -g1, 5.5 s at
-# -O0 without debug information (GCC 12). Debug builds keep their debug information.
+# microseconds either way. tests/golden_check.cpp, when it included CLI11: 11.4 s at -O2 -g1,
+# 7.4 s at -O0 -g1, 5.5 s at -O0 without debug information (GCC 12). Debug builds keep theirs.
 function(shadelab_compile_unoptimised)
   set_source_files_properties(${ARGN} PROPERTIES
                               COMPILE_OPTIONS "-O0;$<$<NOT:$<CONFIG:Debug>>:-g0>")

@@ -1,7 +1,7 @@
 # The shared framework, in layers; each layer includes only the layers listed before it
 # (tests/layers_check.cmake enforces it), one concept per file:
-#   core/      errors, images and their comparison, JSON and pattern matching, child processes
-#              (no OpenGL)
+#   core/      errors, command lines, images and their comparison, JSON, patterns, child
+#              processes (no OpenGL)
 #   platform/  the GL loader, offscreen contexts, the window, render targets
 #   scene/     what a view file describes: options, view, camera, transform, meshes, the scene
 #   gpu/       shader sources and programs, the shader library, meshes on the GPU, the draw loop
@@ -9,8 +9,8 @@
 #   app/       the Lesson interface, the one render pipeline, command line, panel, comparisons
 set(SHADELAB_LAYERS core platform scene gpu lighting app CACHE INTERNAL "common/ layers, in order")
 add_library(shadelab_common STATIC
-  core/error.hpp core/image.cpp core/image_compare.cpp core/json.cpp core/pattern.cpp
-  core/subprocess.cpp
+  core/arguments.cpp core/error.hpp core/image.cpp core/image_compare.cpp core/json.cpp
+  core/pattern.cpp core/subprocess.cpp
   platform/gl.cpp platform/gl_loader.hpp
   platform/context.cpp platform/context_osmesa.cpp platform/context_egl.cpp
   platform/window.cpp platform/render_target.cpp
@@ -41,8 +41,9 @@ set_source_files_properties(${IMGUI_OPENGL3_BACKEND} PROPERTIES
 add_library(shadelab_lesson_main STATIC app/lesson_main.cpp)
 target_link_libraries(shadelab_lesson_main PRIVATE shadelab_common shadelab_warnings)
 
-# Command-line parsing is CLI11: slow to compile, fast to run either way (cmake/CompileTime.cmake).
-shadelab_compile_unoptimised(app/command_line.cpp)
+# Command-line parsing is CLI11, slow to compile and fast to run either way; every program's
+# command line goes through core/arguments.cpp, compiled once (cmake/CompileTime.cmake).
+shadelab_compile_unoptimised(core/arguments.cpp)
 
 # The lit chapters' plumbing builds on what chapters 02 and 03 teach (smooth normals for meshes
 # that have none, the inverse-transpose), so it links their solution libraries: a chapter from

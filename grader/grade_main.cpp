@@ -1,7 +1,6 @@
 // shadelab_grade: grades exercises against the chapters' solutions (see `./shadelab grade --help`).
 // One submission: reports in every format under --out, the chosen one on stdout. A batch (a folder
 // of submissions, one per student): each graded by a child grader, in parallel, into a gradebook.
-#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <fstream>
@@ -9,6 +8,7 @@
 #include <thread>
 
 #include "batch.hpp"
+#include "common/core/arguments.hpp"
 #include "common/core/error.hpp"
 #include "common/core/json.hpp"
 #include "common/core/subprocess.hpp"
@@ -69,52 +69,48 @@ void read_course(const grader::Paths& paths, grader::Request& request,
 
 int main(int argc, char** argv) {
   const grader::Paths paths{SHADELAB_SOURCE_DIR, SHADELAB_BINARY_DIR};
-  CLI::App app("Grade shadelab exercises against the chapters' solutions", "shadelab grade");
+  shadelab::Arguments app("Grade shadelab exercises against the chapters' solutions",
+                          "shadelab grade");
   std::vector<std::string> chapter_names;
   grader::Request request;
   std::string format = "text";
   fs::path batch;
   int jobs = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
   request.out = paths.binary_dir / "grade";
-  app.add_option("chapters", chapter_names, "Chapters to grade (default: all with an exercise)");
-  app.add_option("--submission", request.submission,
-                 "Folder laid out as NN_name/FILE (default: the exercise/ folders here)");
-  app.add_option("--views", request.hidden_views, "Extra (hidden) views, as NN_name/*.json");
-  app.add_flag("--show-hidden", request.show_hidden, "Report hidden views' images and metrics");
-  app.add_option("--format", format, "Report on stdout: text, json, gradescope, junit, html")
-      ->capture_default_str();
-  app.add_option("--out", request.out, "Folder for reports and images")->capture_default_str();
-  app.add_option("--batch", batch, "Folder of submissions, one folder per student");
-  app.add_option("-j,--jobs", jobs, "Submissions graded at once (batch)")->capture_default_str();
-  app.add_option("--timeout", request.seconds_per_render, "Seconds allowed per render")
-      ->capture_default_str();
-  app.add_option("--compile-timeout", request.seconds_per_compile,
-                 "Seconds allowed per chapter's C++ build")
-      ->capture_default_str();
+  app.option("chapters", chapter_names, "Chapters to grade (default: all with an exercise)");
+  app.option("--submission", request.submission,
+             "Folder laid out as NN_name/FILE (default: the exercise/ folders here)");
+  app.option("--views", request.hidden_views, "Extra (hidden) views, as NN_name/*.json");
+  app.flag("--show-hidden", request.show_hidden, "Report hidden views' images and metrics");
+  app.option("--format", format, "Report on stdout: text, json, gradescope, junit, html")
+      .show_default();
+  app.option("--out", request.out, "Folder for reports and images").show_default();
+  app.option("--batch", batch, "Folder of submissions, one folder per student");
+  app.option("-j,--jobs", jobs, "Submissions graded at once (batch)").show_default();
+  app.option("--timeout", request.seconds_per_render, "Seconds allowed per render").show_default();
+  app.option("--compile-timeout", request.seconds_per_compile,
+             "Seconds allowed per chapter's C++ build")
+      .show_default();
   bool no_sandbox = false;
-  app.add_flag("--no-sandbox", no_sandbox,
-               "Run the submission's code without a sandbox (only to grade your own work where "
-               "bubblewrap cannot run)");
+  app.flag("--no-sandbox", no_sandbox,
+           "Run the submission's code without a sandbox (only to grade your own work where "
+           "bubblewrap cannot run)");
   bool no_hints = false;
-  app.add_flag("--no-hints", no_hints,
-               "Do not compare failing views with the chapters' known mistakes (faster the "
-               "first time: the mistakes' images are cached in the build folder)");
+  app.flag("--no-hints", no_hints,
+           "Do not compare failing views with the chapters' known mistakes (faster the "
+           "first time: the mistakes' images are cached in the build folder)");
   std::string visibility = "after_published";
-  app.add_option("--hidden-visibility", visibility,
-                 "Gradescope visibility of hidden views: after_published, hidden, after_due_date")
-      ->check(CLI::IsMember({"after_published", "hidden", "after_due_date", "visible"}))
-      ->capture_default_str();
-  app.add_option("--backend", request.backend,
-                 "The chapters' GL context: osmesa (default) or egl (a GPU, where there is one)");
-  app.add_option("--references", request.references,
-                 "Reference images already rendered (used by --batch for its students)")
-      ->group("");
+  app.option("--hidden-visibility", visibility,
+             "Gradescope visibility of hidden views: after_published, hidden, after_due_date")
+      .one_of({"after_published", "hidden", "after_due_date", "visible"})
+      .show_default();
+  app.option("--backend", request.backend,
+             "The chapters' GL context: osmesa (default) or egl (a GPU, where there is one)");
+  app.option("--references", request.references,
+             "Reference images already rendered (used by --batch for its students)")
+      .hide();
   app.footer("Exit codes: 0 everything passes, 1 something fails, 2 usage or internal error.");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& error) {
-    return app.exit(error) == 0 ? 0 : shadelab::kExitUsage;
-  }
+  if (const auto done = app.parse(argc, argv)) return *done;
   try {
     const grader::Format chosen = grader::parse_format(format);
     // Child processes and the exercise build run elsewhere: every path must be absolute.

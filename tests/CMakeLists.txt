@@ -9,12 +9,9 @@
 set(TEST_OUTPUT ${CMAKE_BINARY_DIR}/test-output)
 
 add_executable(golden_check golden_check.cpp)
-target_link_libraries(golden_check PRIVATE shadelab_common CLI11::CLI11 shadelab_warnings)
+target_link_libraries(golden_check PRIVATE shadelab_common shadelab_warnings)
 add_executable(image_check image_check.cpp)
-# These tools' own code is CLI11 parsing and file handling: compiled unoptimised, as
-# common/app/command_line.cpp is (cmake/CompileTime.cmake), they build about twice as fast.
-shadelab_compile_unoptimised(golden_check.cpp image_check.cpp reference_check.cpp formula_check.cpp)
-target_link_libraries(image_check PRIVATE shadelab_common CLI11::CLI11 shadelab_warnings)
+target_link_libraries(image_check PRIVATE shadelab_common shadelab_warnings)
 
 get_property(chapters GLOBAL PROPERTY SHADELAB_CHAPTERS)
 
@@ -135,7 +132,7 @@ endforeach()
 
 # --- formulas: a chapter's GLSL functions on inputs worked out by hand (chapter.json "formulas") --
 add_executable(formula_check formula_check.cpp)
-target_link_libraries(formula_check PRIVATE shadelab_reference CLI11::CLI11 shadelab_warnings)
+target_link_libraries(formula_check PRIVATE shadelab_reference shadelab_warnings)
 foreach(chapter IN LISTS chapters)
   set(dir ${SHADELAB_CHAPTERS_DIR}/${chapter})
   file(READ ${dir}/chapter.json declaration)
@@ -222,7 +219,7 @@ set_tests_properties(book/chromium PROPERTIES LABELS "book" FIXTURES_REQUIRED bo
 # Every golden view, rendered by its chapter and by the reference; the bounds per chapter are
 # measured and justified in tests/README.md ("Accuracy against the reference").
 add_executable(reference_check reference_check.cpp)
-target_link_libraries(reference_check PRIVATE shadelab_reference CLI11::CLI11 shadelab_warnings)
+target_link_libraries(reference_check PRIVATE shadelab_reference shadelab_warnings)
 set_target_properties(reference_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 include(${CMAKE_CURRENT_SOURCE_DIR}/reference_bounds.cmake)
 

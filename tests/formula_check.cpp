@@ -14,7 +14,6 @@
 // to "include") is code every case gets after the includes, such as a step the included files
 // leave to the program (chapter 07's light_factor). A light's parameters
 // come from the chapter itself (its --describe), as in every program of the chapter.
-#include <CLI/CLI.hpp>
 #include <glm/geometric.hpp>
 
 #include <cmath>
@@ -25,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "common/core/arguments.hpp"
 #include "common/core/error.hpp"
 #include "common/core/json.hpp"
 #include "common/gpu/parameter_uniforms.hpp"
@@ -128,14 +128,15 @@ glm::vec3 evaluate(const Case& formula, const std::vector<std::string>& includes
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Evaluates a chapter's GLSL formulas on hand-picked inputs"};
+  shadelab::Arguments app("Evaluates a chapter's GLSL formulas on hand-picked inputs",
+                          "formula_check");
   fs::path exe;
   fs::path chapters_dir;
   fs::path out;
-  app.add_option("--exe", exe, "the chapter executable (for its declarations)")->required();
-  app.add_option("--chapters-dir", chapters_dir, "the chapters' folder")->required();
-  app.add_option("--out", out, "a folder for the generated shaders")->required();
-  CLI11_PARSE(app, argc, argv);
+  app.option("--exe", exe, "the chapter executable (for its declarations)").required();
+  app.option("--chapters-dir", chapters_dir, "the chapters' folder").required();
+  app.option("--out", out, "a folder for the generated shaders").required();
+  if (const auto done = app.parse(argc, argv)) return *done;
   try {
     const reference::ChapterModel chapter = reference::ask_chapter(exe);
     const fs::path file = chapters_dir / chapter.name / "chapter.json";

@@ -1,13 +1,13 @@
 // golden_check: renders one view with a chapter executable (in a child process) and compares the
 // result with its golden image. Used by CTest for every golden view, by the mutation tests (which
 // edit one shader file first and expect the comparison to fail) and by `./shadelab bless`.
-#include <CLI/CLI.hpp>
 
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
+#include "common/core/arguments.hpp"
 #include "common/core/error.hpp"
 #include "common/core/image_compare.hpp"
 #include "common/core/subprocess.hpp"
@@ -63,25 +63,25 @@ void apply_mutation(const Mutation& mutation, const fs::path& chapter_dir, const
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app("Render a view and compare it with its golden image", "golden_check");
+  shadelab::Arguments app("Render a view and compare it with its golden image", "golden_check");
   fs::path exe, chapter_dir, view, golden, out;
   Mutation mutation;
   bool expect_mismatch = false;
   bool bless = false;
   CompareThresholds thresholds;
-  app.add_option("--exe", exe, "Chapter executable")->required();
-  app.add_option("--chapter-dir", chapter_dir, "Chapter source folder (for mutations)");
-  app.add_option("--view", view, "View file")->required();
-  app.add_option("--golden", golden, "Golden PNG")->required();
-  app.add_option("--out", out, "Folder for actual and difference images")->required();
-  app.add_option("--mutate", mutation.file, "Shader file to mutate before rendering");
-  app.add_option("--find", mutation.find, "Text to replace in the mutated file");
-  app.add_option("--replace", mutation.replace, "Replacement text");
-  app.add_flag("--expect-mismatch", expect_mismatch, "Pass only if the images differ");
-  app.add_flag("--bless", bless, "Write the render as the new golden image");
-  app.add_option("--tolerance", thresholds.tolerance, "Per-channel tolerance, 8-bit units");
-  app.add_option("--max-off", thresholds.max_off_fraction, "Largest share of off pixels");
-  CLI11_PARSE(app, argc, argv);
+  app.option("--exe", exe, "Chapter executable").required();
+  app.option("--chapter-dir", chapter_dir, "Chapter source folder (for mutations)");
+  app.option("--view", view, "View file").required();
+  app.option("--golden", golden, "Golden PNG").required();
+  app.option("--out", out, "Folder for actual and difference images").required();
+  app.option("--mutate", mutation.file, "Shader file to mutate before rendering");
+  app.option("--find", mutation.find, "Text to replace in the mutated file");
+  app.option("--replace", mutation.replace, "Replacement text");
+  app.flag("--expect-mismatch", expect_mismatch, "Pass only if the images differ");
+  app.flag("--bless", bless, "Write the render as the new golden image");
+  app.option("--tolerance", thresholds.tolerance, "Per-channel tolerance, 8-bit units");
+  app.option("--max-off", thresholds.max_off_fraction, "Largest share of off pixels");
+  if (const auto done = app.parse(argc, argv)) return *done;
 
   try {
     const std::string name = view.stem().string();

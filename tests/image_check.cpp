@@ -3,11 +3,11 @@
 //   image_check region SHOT REFERENCE X   SHOT's columns from X on are REFERENCE (the window's
 //                                         scene area, right of its sidebar), and left of X
 //                                         something is drawn (the sidebar)
-#include <CLI/CLI.hpp>
 
 #include <cmath>
 #include <iostream>
 
+#include "common/core/arguments.hpp"
 #include "common/core/error.hpp"
 #include "common/core/image_compare.hpp"
 
@@ -56,20 +56,20 @@ int check_region(const std::string& shot_path, const std::string& reference_path
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app("Assertions on images for the tests", "image_check");
-  app.require_subcommand(1);
+  shadelab::Arguments app("Assertions on images for the tests", "image_check");
   std::string image;
   std::string reference;
   int first_column = 0;
-  auto* finite = app.add_subcommand("finite", "No NaN or Inf in a PFM image");
-  finite->add_option("image", image)->required();
-  auto* region = app.add_subcommand("region", "A screenshot matches a render right of a column");
-  region->add_option("shot", image)->required();
-  region->add_option("reference", reference)->required();
-  region->add_option("first_column", first_column)->required();
-  CLI11_PARSE(app, argc, argv);
+  shadelab::Arguments& finite = app.subcommand("finite", "No NaN or Inf in a PFM image");
+  finite.option("image", image).required();
+  shadelab::Arguments& region =
+      app.subcommand("region", "A screenshot matches a render right of a column");
+  region.option("shot", image).required();
+  region.option("reference", reference).required();
+  region.option("first_column", first_column).required();
+  if (const auto done = app.parse(argc, argv)) return *done;
   try {
-    if (finite->parsed()) return check_finite(image);
+    if (finite.chosen()) return check_finite(image);
     return check_region(image, reference, first_column);
   } catch (const Error& error) {
     std::cerr << "image_check: " << error.what() << "\n";

@@ -2,10 +2,10 @@
 // (reference/) and prints how far apart they are; with bounds, fails beyond them.
 //   reference_check --exe build/bin/05_lambert --view V.json [--size 256x256]
 //                   [--reference ref.pfm] [--error err.png] [--max-8bit B] [--p99-8bit P]
-#include <CLI/CLI.hpp>
 
 #include <iostream>
 
+#include "common/core/arguments.hpp"
 #include "common/core/error.hpp"
 #include "reference/chapter_render.hpp"
 #include "reference/error_metrics.hpp"
@@ -13,7 +13,9 @@
 using namespace shadelab;
 
 int main(int argc, char** argv) {
-  CLI::App app("Compares a chapter's render of a view with the double-precision reference");
+  shadelab::Arguments app(
+      "Compares a chapter's render of a view with the double-precision reference",
+      "reference_check");
   std::string exe;
   std::string view_path;
   std::string size = "256x256";
@@ -23,19 +25,19 @@ int main(int argc, char** argv) {
   double max_8bit = -1.0;
   double p99_8bit = -1.0;
   bool approximate = false;
-  app.add_option("--exe", exe, "the chapter executable")->required();
-  app.add_option("--view", view_path, "the view file")->required();
-  app.add_option("--size", size, "WxH");
-  app.add_option("--render", render_out, "where the chapter's float render goes (.pfm)");
-  app.add_option("--reference", reference_out, "write the reference image (.pfm or .png)");
-  app.add_option("--error", error_out,
-                 "write the error image (.png): |difference| x 16, "
-                 "magenta where not compared");
-  app.add_option("--max-8bit", max_8bit, "fail when the largest 8-bit difference exceeds this");
-  app.add_option("--p99-8bit", p99_8bit, "fail when the 99th percentile exceeds this");
-  app.add_flag("--include-approximate", approximate,
-               "also compare pixels rendered with an approximate option (flat, per-vertex, ...)");
-  CLI11_PARSE(app, argc, argv);
+  app.option("--exe", exe, "the chapter executable").required();
+  app.option("--view", view_path, "the view file").required();
+  app.option("--size", size, "WxH");
+  app.option("--render", render_out, "where the chapter's float render goes (.pfm)");
+  app.option("--reference", reference_out, "write the reference image (.pfm or .png)");
+  app.option("--error", error_out,
+             "write the error image (.png): |difference| x 16, "
+             "magenta where not compared");
+  app.option("--max-8bit", max_8bit, "fail when the largest 8-bit difference exceeds this");
+  app.option("--p99-8bit", p99_8bit, "fail when the 99th percentile exceeds this");
+  app.flag("--include-approximate", approximate,
+           "also compare pixels rendered with an approximate option (flat, per-vertex, ...)");
+  if (const auto done = app.parse(argc, argv)) return *done;
   try {
     int width = 0;
     int height = 0;

@@ -1,9 +1,6 @@
 #include "common/app/command_line.hpp"
 
-#include <CLI/CLI.hpp>
-
-#include <iostream>
-
+#include "common/core/arguments.hpp"
 #include "common/core/error.hpp"
 #include "common/core/pattern.hpp"
 
@@ -26,7 +23,7 @@ void parse_size(const std::string& text, const std::string& flag, int& width, in
 std::optional<Settings> parse_command_line(int argc, char** argv, const std::string& name,
                                            const std::string& description) {
   Settings settings;
-  CLI::App app(description, name);
+  Arguments app(description, name);
   app.footer(
       "Without --render the chapter opens a window (mouse: orbit, wheel: zoom, S: screenshot, "
       "Esc: quit); where there is no display it renders offscreen to ./" +
@@ -35,33 +32,23 @@ std::optional<Settings> parse_command_line(int argc, char** argv, const std::str
       "Exit codes: 0 success, 1 run-time failure, 2 usage error.");
   std::string size = "512x512";
   std::string backend = "auto";
-  app.add_option("--view", settings.view,
-                 "View file (JSON) to render; default: views/default.json");
-  app.add_option("--render", settings.render,
-                 "Render one frame offscreen to OUT.png (8-bit) or OUT.pfm (float) and exit");
-  const auto* size_option =
-      app.add_option("--size", size, "Image size, WxH (a window's: 1280x720 or the screen's)")
-          ->capture_default_str();
-  app.add_option("--shaders", settings.shaders,
-                 "Load the chapter's shader files from DIR (missing ones from the chapter)");
-  app.add_flag("--exercise", settings.exercise, "Use the shaders of the chapter's exercise/");
-  app.add_option("--frames", settings.frames, "Close the window after N frames")
-      ->check(CLI::Range(1, 1000000));
-  app.add_option("--screenshot", settings.screenshot, "Save the window to OUT.png when it closes");
-  app.add_option("--backend", backend, "Context: auto, window, osmesa or egl")
-      ->capture_default_str();
-  app.add_flag("--describe", settings.describe,
-               "Print the chapter's name, folder and options as JSON and exit");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp&) {
-    std::cout << app.help();
-    return std::nullopt;
-  } catch (const CLI::ParseError& error) {
-    throw UsageError(std::string(error.what()) + " (see " + name + " --help)");
-  }
+  app.option("--view", settings.view, "View file (JSON) to render; default: views/default.json");
+  app.option("--render", settings.render,
+             "Render one frame offscreen to OUT.png (8-bit) or OUT.pfm (float) and exit");
+  const Arguments::Option size_option =
+      app.option("--size", size, "Image size, WxH (a window's: 1280x720 or the screen's)")
+          .show_default();
+  app.option("--shaders", settings.shaders,
+             "Load the chapter's shader files from DIR (missing ones from the chapter)");
+  app.flag("--exercise", settings.exercise, "Use the shaders of the chapter's exercise/");
+  app.option("--frames", settings.frames, "Close the window after N frames").range(1, 1000000);
+  app.option("--screenshot", settings.screenshot, "Save the window to OUT.png when it closes");
+  app.option("--backend", backend, "Context: auto, window, osmesa or egl").show_default();
+  app.flag("--describe", settings.describe,
+           "Print the chapter's name, folder and options as JSON and exit");
+  if (!app.parse_or_throw(argc, argv)) return std::nullopt;  // --help
   parse_size(size, "--size", settings.width, settings.height);
-  settings.size_given = size_option->count() > 0;
+  settings.size_given = size_option.given();
   settings.backend = parse_backend(backend);
   if (settings.exercise && !settings.shaders.empty()) {
     throw UsageError("--exercise and --shaders both choose the shader folder: give one");
