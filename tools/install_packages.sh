@@ -11,7 +11,7 @@
 # three cannot drift apart.
 set -eu
 
-BUILD_PACKAGES="cmake ninja-build g++ pkg-config python3 python3-glad libglfw3-dev libglm-dev
+BUILD_PACKAGES="cmake ninja-build g++ lld pkg-config python3 python3-glad libglfw3-dev libglm-dev
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libtinyobjloader-dev doctest-dev
   libstb-dev libimgui-dev nlohmann-json3-dev libcli11-dev xvfb xauth bubblewrap"
 BOOK_PACKAGES="pandoc nodejs libjs-katex"
