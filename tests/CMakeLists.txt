@@ -246,6 +246,10 @@ add_test(NAME framework/layers
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} "-DLAYERS=${SHADELAB_LAYERS}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/layers_check.cmake)
 set_tests_properties(framework/layers PROPERTIES LABELS "framework")
+add_test(NAME framework/slow_headers
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/slow_headers_check.cmake)
+set_tests_properties(framework/slow_headers PROPERTIES LABELS "framework")
 
 # --- a chapter is one folder: a copy under a new number is found everywhere (label extension,
 # slow: it builds a copy of the tree; ./shadelab test extension), and a chapter without its
