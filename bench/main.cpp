@@ -152,9 +152,10 @@ double lights_per_pixel(const shadelab::Scene& scene, const std::string& method,
   for (const shadelab::SceneObject& object : scene.objects)
     bounds.push_back(lesson::world_bounds(object));
   const lesson::LightLists lists =
-      method == "naive"        ? lesson::single_list(lights.size())
-      : method == "per_object" ? lesson::object_lists(lights, bounds, rule)
-                               : lesson::grid_lists(lights, camera.view(), grid, depth, rule);
+      method == "naive" ? lesson::single_list(lights.size())
+      : method == "per_object"
+          ? lesson::object_lists(lights, bounds, rule)
+          : lesson::grid_lists(lights, camera.view(), grid, depth, rule, bounds);
   const glm::vec3 forward = glm::normalize(camera.target - camera.position);
   double total = 0.0;
   long covered = 0;

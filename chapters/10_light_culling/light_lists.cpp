@@ -82,29 +82,31 @@ bool has_cut_off(const shadelab::LightSpec& light, const CullRule& rule) {
          rule.range_attenuation;
 }
 
+// The cells a sphere may cover (centre in view space): its tiles, and the slices of its depths,
+// widened by a relative margin for the GPU's float depth and log.
+CellRange sphere_cells(const glm::vec3& center, float radius, const TileGrid& grid,
+                       const DepthSlices& slices) {
+  const float depth = -center.z;
+  return {sphere_tiles(center, radius, grid), slice_of((depth - radius) * 0.999F, slices),
+          slice_of((depth + radius) * 1.001F, slices)};
+}
+
 }  // namespace
 
 // [grid-lists]
 LightLists grid_lists(const std::vector<shadelab::LightSpec>& lights, const glm::mat4& view,
-                      const TileGrid& grid, const DepthSlices& slices, const CullRule& rule) {
+                      const TileGrid& grid, const DepthSlices& slices, const CullRule& rule,
+                      const std::vector<shadelab::BoundingSphere>& objects) {
   const int tiles = grid.count.x * grid.count.y;
   const int cell_count = tiles * slices.count;
-  std::vector<CellRange> ranges(lights.size());
+  const CellRange everywhere{{{0, 0}, grid.count - 1}, 0, slices.count - 1};
+  std::vector<CellRange> ranges(lights.size(), everywhere);
   for (std::size_t i = 0; i < lights.size(); ++i) {
-    CellRange& range = ranges[i];
-    range.tiles = {{0, 0}, grid.count - 1};
-    range.last_slice = slices.count - 1;
     if (!has_cut_off(lights[i], rule)) continue;  // reaches every pixel
     const glm::vec3 center = glm::vec3(view * glm::vec4(lights[i].position, 1.0F));
     const float radius = lights[i].parameters.number("range");  // chapter 07's parameter
-    range.tiles = sphere_tiles(center, radius, grid);
-    // The sphere's depths, widened by a relative margin for the GPU's float depth and log.
-    const float depth = -center.z;
-    range.first_slice = slice_of((depth - radius) * 0.999F, slices);
-    range.last_slice = slice_of((depth + radius) * 1.001F, slices);
+    ranges[i] = sphere_cells(center, radius, grid, slices);
   }
-  // Two passes, counting then filling, in light order: each cell's list stays sorted.
-  std::vector<int> counts(static_cast<std::size_t>(cell_count), 0);
   const auto for_each_cell = [&](const CellRange& range, auto&& visit) {
     if (range.tiles.empty()) return;
     for (int s = range.first_slice; s <= range.last_slice; ++s) {
@@ -115,7 +117,31 @@ LightLists grid_lists(const std::vector<shadelab::LightSpec>& lights, const glm:
       }
     }
   };
-  for (const CellRange& range : ranges) for_each_cell(range, [&](std::size_t c) { ++counts[c]; });
+  // The geometry in each cell: the objects whose bounding spheres may cover it, and which
+  // objects each light reaches (chapter 10's per-object test, with the exact cut-off only).
+  std::vector<std::vector<std::uint32_t>> cell_objects(
+      objects.empty() ? 0U : static_cast<std::size_t>(cell_count));
+  std::vector<char> reaches(lights.size() * objects.size());
+  const CullRule exact{rule.range_attenuation};
+  for (std::size_t o = 0; o < objects.size(); ++o) {
+    const glm::vec3 center = glm::vec3(view * glm::vec4(objects[o].center, 1.0F));
+    for_each_cell(sphere_cells(center, objects[o].radius, grid, slices),
+                  [&](std::size_t c) { cell_objects[c].push_back(static_cast<std::uint32_t>(o)); });
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+      reaches[i * objects.size() + o] = light_reaches(lights[i], objects[o], exact) ? 1 : 0;
+    }
+  }
+  const auto lists_light = [&](std::size_t light, std::size_t cell) {
+    if (objects.empty()) return true;
+    const char* reached = reaches.data() + light * objects.size();
+    return std::any_of(cell_objects[cell].begin(), cell_objects[cell].end(),
+                       [&](std::uint32_t o) { return reached[o] != 0; });
+  };
+  // Two passes, counting then filling, in light order: each cell's list stays sorted.
+  std::vector<int> counts(static_cast<std::size_t>(cell_count), 0);
+  for (std::size_t i = 0; i < ranges.size(); ++i) {
+    for_each_cell(ranges[i], [&](std::size_t c) { counts[c] += lists_light(i, c) ? 1 : 0; });
+  }
   LightLists lists;
   lists.cells.resize(static_cast<std::size_t>(cell_count));
   std::size_t total = 0;
@@ -134,6 +160,7 @@ LightLists grid_lists(const std::vector<shadelab::LightSpec>& lights, const glm:
   lists.indices.resize(total);
   for (std::size_t i = 0; i < ranges.size(); ++i) {
     for_each_cell(ranges[i], [&](std::size_t c) {
+      if (!lists_light(i, c)) return;
       glm::ivec2& cell = lists.cells[c];
       lists.indices[static_cast<std::size_t>(cell.x + cell.y++)] = static_cast<std::int32_t>(i);
     });

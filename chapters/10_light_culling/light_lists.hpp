@@ -58,8 +58,14 @@ LightLists object_lists(const std::vector<shadelab::LightSpec>& lights,
 // One list per tile (slices.count == 1) or per cluster. `view` is the camera's view matrix.
 // A light without an exact cut-off (directional, no range, or the classic curve in force) is in
 // every list; a spot is bounded by its range sphere alone (its cone would only tighten it).
+// `objects`, the world bounding spheres of what is drawn, bound the cells by the geometry in
+// them, a stand-in for the depth buffer that Forward+ reads (Harada, McKee and Yang 2012): a
+// cell lists a light only if it reaches an object whose sphere covers the cell. Every pixel of
+// the cell is on such an object, so a light that reaches none of them adds 0 there. Without
+// objects, the lights alone decide.
 LightLists grid_lists(const std::vector<shadelab::LightSpec>& lights, const glm::mat4& view,
-                      const TileGrid& grid, const DepthSlices& slices, const CullRule& rule);
+                      const TileGrid& grid, const DepthSlices& slices, const CullRule& rule,
+                      const std::vector<shadelab::BoundingSphere>& objects = {});
 
 // The texture buffers the shader reads: the lights (four RGBA32F texels each, lesson::Light's
 // 64 bytes as chapter 09 packs them, so their number is bounded by GL_MAX_TEXTURE_BUFFER_SIZE,

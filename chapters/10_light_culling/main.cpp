@@ -148,7 +148,7 @@ class LightCulling final : public shadelab::Lesson {
       case lesson::ListMethod::clustered: {
         const lesson::TileGrid grid = lesson::make_tile_grid(
             frame.size, tile_size, frame.projection, frame.scene.view.camera.near_plane);
-        lists = lesson::grid_lists(lights, frame.view, grid, slices, rule);
+        lists = lesson::grid_lists(lights, frame.view, grid, slices, rule, bounds_);
         break;
       }
     }
