@@ -137,25 +137,42 @@ void copy_metrics(Result& r, const shadelab::reference::ErrorMetrics& metrics) {
 // rays hit: per_object the list of the object hit (the reference's part / 64), tiled the
 // pixel's tile, clustered its tile and the slice of its hit point's depth, oracle the lights
 // that reach the hit point (as the oracle's own lists).
+// What chapter 10 builds for `method` (its defaults: 16-pixel tiles, 16 slices) at `size`.
+struct MethodLists {
+  lesson::TileGrid grid;
+  lesson::DepthSlices depth;
+  lesson::LightLists lists;
+};
+
+MethodLists method_lists(const shadelab::Scene& scene, const std::string& method, glm::ivec2 size) {
+  const shadelab::Camera& camera = scene.view.camera;
+  const std::vector<shadelab::LightSpec>& lights = scene.view.lights;
+  const lesson::CullRule rule{!scene.view.options.is("attenuation", "classic")};
+  MethodLists built;
+  built.grid = lesson::make_tile_grid(size, 16, camera.projection(1.0F), camera.near_plane);
+  built.depth = lesson::make_depth_slices(method == "clustered" ? 16 : 1, camera.near_plane,
+                                          camera.far_plane);
+  std::vector<shadelab::BoundingSphere> bounds;
+  for (const shadelab::SceneObject& object : scene.objects)
+    bounds.push_back(lesson::world_bounds(object));
+  built.lists = method == "naive"        ? lesson::single_list(lights.size())
+                : method == "per_object" ? lesson::object_lists(lights, bounds, rule)
+                                         : lesson::grid_lists(lights, camera.view(), built.grid,
+                                                              built.depth, rule, bounds);
+  return built;
+}
+
 double lights_per_pixel(const shadelab::Scene& scene, const std::string& method,
                         const shadelab::reference::ReferenceImage& hits) {
   const shadelab::Camera& camera = scene.view.camera;
   const std::vector<shadelab::LightSpec>& lights = scene.view.lights;
   const lesson::CullRule rule{!scene.view.options.is("attenuation", "classic")};
   const glm::ivec2 size(hits.width, hits.height);
-  const int tile_size = 16;  // the chapter's default, which the bench uses
-  const lesson::TileGrid grid =
-      lesson::make_tile_grid(size, tile_size, camera.projection(1.0F), camera.near_plane);
-  const lesson::DepthSlices depth = lesson::make_depth_slices(method == "clustered" ? 16 : 1,
-                                                              camera.near_plane, camera.far_plane);
-  std::vector<shadelab::BoundingSphere> bounds;
-  for (const shadelab::SceneObject& object : scene.objects)
-    bounds.push_back(lesson::world_bounds(object));
-  const lesson::LightLists lists =
-      method == "naive" ? lesson::single_list(lights.size())
-      : method == "per_object"
-          ? lesson::object_lists(lights, bounds, rule)
-          : lesson::grid_lists(lights, camera.view(), grid, depth, rule, bounds);
+  const MethodLists built = method_lists(scene, method, size);
+  const lesson::TileGrid& grid = built.grid;
+  const lesson::DepthSlices& depth = built.depth;
+  const lesson::LightLists& lists = built.lists;
+  const int tile_size = grid.tile_size;
   const glm::vec3 forward = glm::normalize(camera.target - camera.position);
   double total = 0.0;
   long covered = 0;
@@ -259,6 +276,15 @@ Task many_lights_task(Layout layout, int lights, const std::vector<std::string>&
           note.precision(3);
           const double per_pixel = lights_per_pixel(drivers[i]->scene(), methods[i], hits);
           r.lights_per_pixel = per_pixel;
+          if (methods[i] == "per_object" || methods[i] == "tiled" || methods[i] == "clustered") {
+            const shadelab::Scene& scene = drivers[i]->scene();
+            r.list_ms = time_calls(
+                            [&] {
+                              (void)method_lists(scene, methods[i], {size, size});
+                            },
+                            config.budget)
+                            .median_ms;
+          }
           note << drivers[i]->scene().objects.size() << " objects; " << per_pixel
                << " lights evaluated per covered pixel"
                << (methods[0] != "naive" ? ""

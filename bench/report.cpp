@@ -43,14 +43,16 @@ void write_csv(const std::vector<Result>& results, const Machine& machine,
                const std::filesystem::path& path) {
   std::ofstream file = open(path);
   file << "suite,variant,chapter,segments,lights,width,height,frames,median_ms,p10_ms,p90_ms,"
-          "cpu_median_ms,load_average,lights_per_pixel,max_8bit,p99_8bit,rmse_8bit,note,gl_renderer,cpu\n";
+          "cpu_median_ms,load_average,lights_per_pixel,list_ms,max_8bit,p99_8bit,rmse_8bit,"
+          "note,gl_renderer,cpu\n";
   for (const Result& r : results) {
     file << csv_field(r.suite) << ',' << csv_field(r.variant) << ',' << r.chapter << ','
          << r.segments << ',' << r.lights << ',' << r.width << ',' << r.height << ','
-         << r.time.frames << ',' << r.time.median_ms << ',' << r.time.p10_ms << ','
-         << r.time.p90_ms << ',' << r.time.cpu_median_ms << ',' << r.load << ','
-         << r.lights_per_pixel << ',' << r.max_8bit << ',' << r.p99_8bit << ',' << r.rmse_8bit << ',' << csv_field(r.note)
-         << ',' << csv_field(machine.renderer) << ',' << csv_field(machine.cpu) << '\n';
+         << r.time.frames << ',' << r.time.median_ms << ',' << r.time.p10_ms << ',' << r.time.p90_ms
+         << ',' << r.time.cpu_median_ms << ',' << r.load << ',' << r.lights_per_pixel << ','
+         << r.list_ms << ',' << r.max_8bit << ',' << r.p99_8bit << ',' << r.rmse_8bit << ','
+         << csv_field(r.note) << ',' << csv_field(machine.renderer) << ',' << csv_field(machine.cpu)
+         << '\n';
   }
 }
 

@@ -14,6 +14,9 @@ struct Result {
   int segments = 0;  // the sphere's tessellation, 0 where not a sphere sweep
   int lights = 0;    // the scene's light count, 0 where not a many-lights row
   double lights_per_pixel = -1;  // lights evaluated per covered pixel, -1 where not counted
+  // CPU ms to build the method's light lists: what a moving camera or light adds to a frame
+  // (a still frame reuses them). -1 where a method builds none.
+  double list_ms = -1;
   int width = 0;
   int height = 0;
   FrameTimes time;

@@ -234,8 +234,8 @@ def bench_table(root, which, where):
 
     if which == "many_lights":
         lines = ["| layout | lights | method | median ms (p10-p90) | CPU ms | lights per pixel | "
-                 "÷ oracle (wall / CPU) | per_object ÷ this (wall / CPU) |",
-                 "|---|---|---|---|---|---|---|---|"]
+                 "lists ms | ÷ oracle (wall / CPU) | per_object ÷ this (wall / CPU) |",
+                 "|---|---|---|---|---|---|---|---|---|"]
         for r in many:
             suite, lights = r["suite"], int(r["lights"])
             oracle = (wall(suite, lights, "oracle"), cpu(suite, lights, "oracle"))
@@ -245,10 +245,11 @@ def bench_table(root, which, where):
                     if oracle[0] else "-")
             gain = (f"{per_object[0] / this[0]:.2f} / {per_object[1] / this[1]:.2f}"
                     if per_object[0] else "-")
+            lists = (ms(r["list_ms"]) if float(r.get("list_ms") or -1) >= 0 else "-")
             lines.append(f"| {suite.replace('many_lights_', '')} | {lights} | {r['variant']} | "
                          f"{ms(r['median_ms'])} ({ms(r['p10_ms'])}-{ms(r['p90_ms'])}) | "
                          f"{ms(r['cpu_median_ms'])} | {float(r['lights_per_pixel']):.3g} | "
-                         f"{over} | {gain} |")
+                         f"{lists} | {over} | {gain} |")
         return lines
     if which == "targets":
         best = {}

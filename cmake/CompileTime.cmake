@@ -1,8 +1,8 @@
 # Compile time. A clean build of a fresh clone has to stay short on a 2-core machine (issue 10:
-# under 2 minutes), and most of a unit's compile here is GCC parsing the same headers again: the
-# C++20 standard library and GLM, about a second per unit over some 150 units. Two remedies,
-# both applied by shadelab_speed_up_targets() to every target, so a new chapter gets them
-# without a line of its own:
+# under 2 minutes), and most of a unit's compile here was GCC parsing the same headers again:
+# the C++20 standard library and GLM, about a second per unit over some 150 units. Three
+# measures, the first two applied by shadelab_speed_up_targets() to every target, so a new
+# chapter gets them without a line of its own:
 #
 # - A precompiled header (cmake/precompiled.hpp), built once and reused by every C++ target:
 #   chapters/05_lambert/main.cpp compiles in 0.95 s instead of 1.97 s. nlohmann/json and CLI11
@@ -12,13 +12,15 @@
 #   instead of working by accident.
 # - Unity batches for the targets of four units or more (the framework, the reference, the
 #   grader, the bench, the unit tests): a batch of SHADELAB_UNITY_BATCH files is compiled as one
-#   unit, so its headers and their templates are compiled once per batch. Framework developers who edit
-#   common/ all day may prefer -DSHADELAB_UNITY=OFF: an edited file then recompiles alone.
-#
+#   unit, so its headers and their templates are compiled once per batch. Framework developers
+#   who edit common/ all day may prefer -DSHADELAB_UNITY=OFF: an edited file then recompiles
+#   alone.
 # - LLVM's linker, lld, where it is installed (tools/install_packages.sh installs it): it links a
 #   chapter in 0.24 s where GNU ld takes 1.23 s (bin/10_light_culling), over some 40 programs.
 #
-# They change how the code is built, never what it computes: the test suite passes either way.
+# Fresh clone, `time ./shadelab build`: 236 s before, 94 s with all three (and the slow
+# header-only libraries compiled once, CONTRIBUTING.md "Build time"). They change how the code
+# is built, never what it computes: the test suite passes either way.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set(default ON)
 else()
