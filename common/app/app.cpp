@@ -11,6 +11,7 @@
 #include <imgui.h>
 #include <cstdio>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -184,7 +185,13 @@ void run_window(Pipeline& pipeline, View view, const Settings& settings) {
     } else {
       window.end_frame();
     }
-    if (last) window.close();
+    if (last) {
+      // The panel's figure, for whoever timed a run with --frames (it is in the screenshot too).
+      std::cout << std::fixed << std::setprecision(1) << status.frame_ms
+                << " ms a frame (median of the last " << status.frames_timed << ")"
+                << (status.frame_note.empty() ? "" : ", " + status.frame_note) << "\n";
+      window.close();
+    }
   }
 }
 
