@@ -246,6 +246,10 @@ add_test(NAME framework/layers
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} "-DLAYERS=${SHADELAB_LAYERS}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/layers_check.cmake)
 set_tests_properties(framework/layers PROPERTIES LABELS "framework")
+add_test(NAME framework/driver_presets
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/driver_presets_check.cmake)
+set_tests_properties(framework/driver_presets PROPERTIES LABELS "framework")
 add_test(NAME framework/slow_headers
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/slow_headers_check.cmake)
