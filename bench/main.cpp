@@ -133,10 +133,6 @@ void copy_metrics(Result& r, const shadelab::reference::ErrorMetrics& metrics) {
   r.rmse_8bit = metrics.rmse_8bit;
 }
 
-// The lights a method's shader evaluates per pixel, averaged over the pixels the reference's
-// rays hit: per_object the list of the object hit (the reference's part / 64), tiled the
-// pixel's tile, clustered its tile and the slice of its hit point's depth, oracle the lights
-// that reach the hit point (as the oracle's own lists).
 // What chapter 10 builds for `method` (its defaults: 16-pixel tiles, 16 slices) at `size`.
 struct MethodLists {
   lesson::TileGrid grid;
@@ -162,6 +158,10 @@ MethodLists method_lists(const shadelab::Scene& scene, const std::string& method
   return built;
 }
 
+// The lights a method's shader evaluates per pixel, averaged over the pixels the reference's
+// rays hit: per_object the list of the object hit (the reference's part / 64), tiled the
+// pixel's tile, clustered its tile and the slice of its hit point's depth, oracle the lights
+// that reach the hit point (as the oracle's own lists).
 double lights_per_pixel(const shadelab::Scene& scene, const std::string& method,
                         const shadelab::reference::ReferenceImage& hits) {
   const shadelab::Camera& camera = scene.view.camera;

@@ -20,6 +20,9 @@ endforeach()
 # The grader attacked (label grader-security): one test per attack or fault, each a real grading
 # run, found by name (def attack_NAME) in security_tests.py.
 file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/security_tests.py attack_lines REGEX "^def attack_")
+# A new attack is a new test: the build re-runs CMake when the file changes.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${CMAKE_CURRENT_SOURCE_DIR}/security_tests.py)
 foreach(line IN LISTS attack_lines)
   string(REGEX REPLACE "^def attack_([a-z0-9_]+).*" "\\1" attack "${line}")
   add_test(NAME grader-security/${attack}

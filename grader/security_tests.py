@@ -299,6 +299,16 @@ def attack_cpp_include_absolute(grader, work):
     return checks.done(run)
 
 
+def attack_cpp_include_spliced(grader, work):
+    # A backslash-newline joins two lines into one #include, so a scan of #include lines never
+    # sees the absolute path; inside the sandbox that path is the student's own file.
+    def prepare(folder):
+        (folder / "face_normals.cpp").write_text(
+            f'#include \\\n"{CHAPTERS}/01_flat_normals/face_normals.cpp"\n')
+    checks, run = graded_attack(grader, work, "01_flat_normals", prepare, expect_message="compile")
+    return checks.done(run)
+
+
 def attack_cpp_incbin_solution_program(grader, work):
     # The solution's compiled program pulled into the student's by the assembler.
     exe = BUILD_BIN / "01_flat_normals"

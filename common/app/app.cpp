@@ -2,30 +2,29 @@
 // window.
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
+#include <imgui.h>
 
 #include <algorithm>
 #include <chrono>
-#include <deque>
-#include <vector>
-#include <fstream>
-#include <imgui.h>
 #include <cstdio>
+#include <deque>
 #include <filesystem>
-#include <iomanip>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "common/app/chapter_description.hpp"
 #include "common/app/command_line.hpp"
-#include "common/platform/context.hpp"
 #include "common/app/control_panel.hpp"
-#include "common/core/error.hpp"
-#include "common/platform/gl.hpp"
 #include "common/app/lesson.hpp"
 #include "common/app/pipeline.hpp"
-#include "common/platform/render_target.hpp"
 #include "common/app/solution_compare.hpp"
+#include "common/core/error.hpp"
+#include "common/platform/context.hpp"
+#include "common/platform/gl.hpp"
+#include "common/platform/render_target.hpp"
 #include "common/platform/window.hpp"
 
 namespace shadelab {
@@ -187,9 +186,8 @@ void run_window(Pipeline& pipeline, View view, const Settings& settings) {
     }
     if (last) {
       // The panel's figure, for whoever timed a run with --frames (it is in the screenshot too).
-      std::cout << std::fixed << std::setprecision(1) << status.frame_ms
-                << " ms a frame (median of the last " << status.frames_timed << ")"
-                << (status.frame_note.empty() ? "" : ", " + status.frame_note) << "\n";
+      std::cout << frame_time_line(status, scene.view.lights.size())
+                << (status.frame_note.empty() ? "" : "; " + status.frame_note) << "\n";
       window.close();
     }
   }

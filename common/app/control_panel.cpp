@@ -5,6 +5,8 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <array>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -182,6 +184,13 @@ void objects_section(Scene& scene) {
 
 }  // namespace
 
+std::string frame_time_line(const PanelStatus& status, std::size_t lights) {
+  std::array<char, 96> text{};
+  std::snprintf(text.data(), text.size(), "%.1f ms a frame (median of %d), %zu light%s",
+                status.frame_ms, status.frames_timed, lights, lights == 1 ? "" : "s");
+  return text.data();
+}
+
 PanelRequests draw_control_panel(Lesson& lesson, const ViewSchema& schema, Scene& scene,
                                  PanelState& state, const PanelStatus& status) {
   PanelRequests requests;
@@ -204,10 +213,7 @@ PanelRequests draw_control_panel(Lesson& lesson, const ViewSchema& schema, Scene
   ImGui::SameLine(ImGui::GetContentRegionMax().x - ImGui::GetFrameHeight());
   if (ImGui::Button("<", ImVec2(ImGui::GetFrameHeight(), 0.0F))) state.open = false;
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("hide the controls");
-  // The frame time is the render alone (glFinish included), not the frame-to-frame time, which
-  // the display's refresh rate would cap.
-  ImGui::Text("%.1f ms a frame (median of %d), %zu light%s", status.frame_ms, status.frames_timed,
-              scene.view.lights.size(), scene.view.lights.size() == 1 ? "" : "s");
+  ImGui::TextUnformatted(frame_time_line(status, scene.view.lights.size()).c_str());
   if (!status.frame_note.empty()) ImGui::TextUnformatted(status.frame_note.c_str());
   if (!status.shader_error.empty()) {
     // A broken edit keeps the last good program on screen; say so, with the compiler's words.

@@ -3,6 +3,7 @@
 // actions. It can be collapsed to a narrow strip; the scene always renders beside it.
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <optional>
 #include <string>
@@ -36,6 +37,11 @@ struct PanelStatus {
   std::string frame_note;           // the lesson's (Lesson::frame_note)
   std::function<void()> extra = {};  // more controls (the exercise's comparison)
 };
+
+// The panel's frame-time line: "36.5 ms a frame (median of 30), 20 lights". The frame time is the
+// render alone (glFinish included), not the frame-to-frame time, which the display's refresh
+// rate would cap. A run with --frames prints it too (app.cpp).
+std::string frame_time_line(const PanelStatus& status, std::size_t lights);
 
 // Draws the sidebar and returns what the user asked for. The scene belongs right of
 // panel_pixels() framebuffer pixels.
