@@ -130,27 +130,31 @@ class ListedLights : public shadelab::Lesson {
   void setup(shadelab::ShaderLibrary& shaders, const shadelab::Scene& scene) override {
     objects_.load(scene);
     buffers_ = std::make_unique<lesson::LightListBuffers>();
-    program_ =
-        &shaders.program({"03_inverse_transpose/world_normals.vert", "light_culling.frag", {}});
+    shaders_ = &shaders;
+    lesson::culling_program(shaders, scene.view.options);  // compiled before the timing
     for (const shadelab::SceneObject& object : scene.objects) {
       bounds_.push_back(lesson::world_bounds(object));
     }
   }
 
   void draw(const shadelab::Frame& frame) override {
-    if (lists_.cells.empty()) lists_ = build(frame);  // once: nothing per frame
+    if (lists_.cells.empty()) {  // once: nothing per frame
+      lists_ = build(frame);
+      lesson::sort_by_type(frame.scene.view.lights, lists_);
+    }
+    const shadelab::ShaderProgram& program = lesson::culling_program(*shaders_, frame.options);
     buffers_->upload(frame.scene.view.lights, lists_);
-    buffers_->bind(*program_);
-    lesson::set_attenuation_options(*program_, frame.options);
-    program_->set("u_slice_count", per_pixel_ ? 1 : 0);
-    program_->set("u_tile_size", 1);
-    program_->set("u_tiles_x", frame.size.x);
-    program_->set("u_tiles_y", frame.size.y);
-    program_->set("u_output", 0);
-    objects_.draw_without_lights(*program_, frame, [&](std::size_t object) {
+    buffers_->bind(program);
+    lesson::set_attenuation_options(program, frame.options);
+    program.set("u_slice_count", per_pixel_ ? 1 : 0);
+    program.set("u_tile_size", 1);
+    program.set("u_tiles_x", frame.size.x);
+    program.set("u_tiles_y", frame.size.y);
+    program.set("u_output", 0);
+    objects_.draw_without_lights(program, frame, [&](std::size_t object) {
       if (per_pixel_) return;
-      program_->set("u_list_offset", lists_.cells.at(object).x);
-      program_->set("u_list_count", lists_.cells.at(object).y);
+      program.set("u_list_offset", lists_.cells.at(object).x);
+      program.set("u_list_count", lists_.cells.at(object).y);
     });
   }
 
@@ -163,7 +167,7 @@ class ListedLights : public shadelab::Lesson {
  private:
   lesson::LitObjects objects_;
   std::unique_ptr<lesson::LightListBuffers> buffers_;
-  const shadelab::ShaderProgram* program_ = nullptr;
+  shadelab::ShaderLibrary* shaders_ = nullptr;
   lesson::LightLists lists_;
 };
 

@@ -98,6 +98,8 @@ endforeach()
 # replace one exact piece of a shader (it must occur exactly once, so a mutation cannot silently
 # stop applying) and must FAIL against VIEW's golden. If one of these passes, the metric is too
 # loose. The same list feeds the grader's mutation suite (entries with "grader": true).
+# find and replace go as --find=TEXT so that a ";" in them survives CMake; a replace must not be
+# empty (CLI11 would take the next argument for its value).
 foreach(chapter IN LISTS chapters)
   set(dir ${SHADELAB_CHAPTERS_DIR}/${chapter})
   file(READ ${dir}/chapter.json declaration)
@@ -124,7 +126,7 @@ foreach(chapter IN LISTS chapters)
                COMMAND golden_check --exe $<TARGET_FILE:${chapter}> --chapter-dir ${dir}
                        --view ${dir}/views/${view}.json --golden ${dir}/views/${view}.png
                        --out ${TEST_OUTPUT}/mismatch/${chapter}/${name}
-                       --mutate ${file} --find ${find} --replace ${replace} --expect-mismatch)
+                       --mutate ${file} "--find=${find}" "--replace=${replace}" --expect-mismatch)
       set_tests_properties(mismatch/${chapter}/${name} PROPERTIES LABELS "${chapter};mismatch")
     endforeach()
   endforeach()

@@ -67,14 +67,14 @@ class LightCulling final : public shadelab::Lesson {
     for (const shadelab::SceneObject& object : scene.objects) {
       bounds_.push_back(lesson::world_bounds(object));
     }
-    program(types_present(scene.view.lights));  // compile errors show before the first frame
+    lesson::culling_program(shaders, scene.view.options);  // errors before the first frame
   }
 
   void draw(const shadelab::Frame& frame) override {
     const std::vector<shadelab::LightSpec>& lights = frame.scene.view.lights;
     const lesson::ListMethod method = lesson::list_method(frame.options.choice("method"));
     const lesson::LightLists& lists = lists_for(method, frame);
-    const shadelab::ShaderProgram& shader = program(types_present(lights));
+    const shadelab::ShaderProgram& shader = lesson::culling_program(*shaders_, frame.options);
     buffers_->upload(lights, lists);
     buffers_->bind(shader);
     lesson::set_attenuation_options(shader, frame.options);
@@ -152,36 +152,17 @@ class LightCulling final : public shadelab::Lesson {
         break;
       }
     }
+    lesson::sort_by_type(lights, lists);  // the runs the shader loops over
     built_for = std::move(key);
     return lists;
   }
   // [lists-for]
-
-  // One bit per light type the scene has (LIGHT_TYPES_PRESENT in common/shaders/light_type.h).
-  static int types_present(const std::vector<shadelab::LightSpec>& lights) {
-    int mask = 0;
-    for (const shadelab::LightSpec& light : lights) mask |= 1 << static_cast<int>(light.type);
-    return mask;
-  }
-
-  // The program for only the light types present, compiled on first use and cached: a branch
-  // for an absent type folds away at compile time (chapter 09's specialisation, kept).
-  const shadelab::ShaderProgram& program(int types) {
-    const shadelab::ShaderProgram*& found = programs_[types];
-    if (found == nullptr) {
-      found = &shaders_->program({"03_inverse_transpose/world_normals.vert",
-                                  "light_culling.frag",
-                                  {"LIGHT_TYPES_PRESENT " + std::to_string(types)}});
-    }
-    return *found;
-  }
 
   shadelab::ShaderLibrary* shaders_ = nullptr;
   lesson::LitObjects objects_;
   std::unique_ptr<lesson::LightListBuffers> buffers_;
   std::vector<shadelab::BoundingSphere> bounds_;
   std::map<lesson::ListMethod, std::pair<ListKey, lesson::LightLists>> cache_;
-  std::map<int, const shadelab::ShaderProgram*> programs_;
   double note_ = 0.0;
   lesson::ListMethod noted_method_ = lesson::ListMethod::clustered;
 };
