@@ -131,18 +131,16 @@ class ListedLights : public shadelab::Lesson {
     objects_.load(scene);
     buffers_ = std::make_unique<lesson::LightListBuffers>();
     shaders_ = &shaders;
-    lesson::culling_program(shaders, scene.view.options);  // compiled before the timing
+    lesson::culling_program(shaders, scene.view.options, scene.view.lights);  // before timing
     for (const shadelab::SceneObject& object : scene.objects) {
       bounds_.push_back(lesson::world_bounds(object));
     }
   }
 
   void draw(const shadelab::Frame& frame) override {
-    if (lists_.cells.empty()) {  // once: nothing per frame
-      lists_ = build(frame);
-      lesson::sort_by_type(frame.scene.view.lights, lists_);
-    }
-    const shadelab::ShaderProgram& program = lesson::culling_program(*shaders_, frame.options);
+    if (lists_.cells.empty()) lists_ = build(frame);  // once: nothing per frame
+    const shadelab::ShaderProgram& program =
+        lesson::culling_program(*shaders_, frame.options, frame.scene.view.lights);
     buffers_->upload(frame.scene.view.lights, lists_);
     buffers_->bind(program);
     lesson::set_attenuation_options(program, frame.options);

@@ -47,7 +47,7 @@ float light_attenuation(Light light, float d) {
 // (safe_normalize), so N.L = 0 and the point gets no diffuse light instead of a NaN.
 // [light-arrival]
 float light_arrival(Light light, vec3 position, out vec3 to_light) {
-  if (light.type == LIGHT_TYPE_DIRECTIONAL) {
+  if (LIGHT_TYPE_MAY_OCCUR(LIGHT_TYPE_DIRECTIONAL) && light.type == LIGHT_TYPE_DIRECTIONAL) {
     to_light = -light.direction;
     return 1.0;
   }

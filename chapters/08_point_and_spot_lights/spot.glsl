@@ -20,7 +20,7 @@ float spot_amount(vec3 to_light, vec3 spot_direction, float spot_falloff) {
 // [spot-arrival]
 float spot_arrival(Light light, vec3 position, out vec3 to_light) {
   float factor = light_arrival(light, position, to_light);
-  if (light.type == LIGHT_TYPE_SPOT) {
+  if (LIGHT_TYPE_MAY_OCCUR(LIGHT_TYPE_SPOT) && light.type == LIGHT_TYPE_SPOT) {
     factor *= spot_amount(to_light, light.direction, light.spot_falloff);
   }
   return factor;

@@ -16,8 +16,8 @@ constexpr float kMargin = 1e-4F;
 shadelab::BoundingSphere world_bounds(const shadelab::SceneObject& object) {
   const shadelab::BoundingSphere local = shadelab::bounding_sphere(object.geometry);
   const glm::mat4& m = object.model;
-  const float stretch = std::max(
-      {glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2]))});
+  const float stretch = std::max({glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])),
+                                  glm::length(glm::vec3(m[2]))});
   return {glm::vec3(m * glm::vec4(local.center, 1.0F)), local.radius * stretch};
 }
 
@@ -39,10 +39,10 @@ bool light_reaches(const shadelab::LightSpec& light, const shadelab::BoundingSph
   }
   if (rule.classic_epsilon > 0.0F && !ranged) {
     // Diffuse and specular are each at most the light's radiance times a colour <= 1.
-    const float radiance =
-        light.intensity * std::max({light.color.r, light.color.g, light.color.b});
-    const float attenuation = 1.0F / (1.0F + parameters.number("linear") * nearest +
-                                      parameters.number("quadratic") * nearest * nearest);
+    const float radiance = light.intensity * std::max({light.color.r, light.color.g, light.color.b});
+    const float attenuation =
+        1.0F / (1.0F + parameters.number("linear") * nearest +
+                parameters.number("quadratic") * nearest * nearest);
     if (2.0F * radiance * attenuation < rule.classic_epsilon) return false;
   }
   return true;

@@ -179,43 +179,20 @@ LightLists grid_lists(const std::vector<shadelab::LightSpec>& lights, const glm:
   return lists;
 }
 
-// [type-order]
-void sort_by_type(const std::vector<shadelab::LightSpec>& lights, LightLists& lists) {
-  // Where each light goes: the directional lights first, then the point lights, then the spots.
-  std::vector<std::int32_t> sorted_index(lights.size());
-  lists.order.clear();
-  for (int type = 0; type < 3; ++type) {
-    for (std::size_t i = 0; i < lights.size(); ++i) {
-      if (static_cast<int>(lights[i].type) != type) continue;
-      sorted_index[i] = static_cast<std::int32_t>(lists.order.size());
-      lists.order.push_back(static_cast<std::int32_t>(i));
-    }
-  }
-  // Each list renumbered and regrouped in place, type by type: its runs. A list was in the
-  // view's order, so each run still is.
-  std::vector<std::int32_t> indices(lists.indices.size());
-  for (const glm::ivec2& cell : lists.cells) {
-    const auto first = lists.indices.begin() + cell.x;
-    auto out = indices.begin() + cell.x;
-    for (int type = 0; type < 3; ++type) {
-      for (auto entry = first; entry != first + cell.y; ++entry) {
-        const auto light = static_cast<std::size_t>(*entry);
-        if (static_cast<int>(lights[light].type) == type) *out++ = sorted_index[light];
-      }
-    }
-  }
-  lists.indices = std::move(indices);
-}
-// [type-order]
-
+// [culling-program]
 const shadelab::ShaderProgram& culling_program(shadelab::ShaderLibrary& shaders,
-                                               const shadelab::Options& options) {
+                                               const shadelab::Options& options,
+                                               const std::vector<shadelab::LightSpec>& lights) {
+  int types = 0;  // one bit per light type present (LIGHT_TYPES_PRESENT in light_type.h)
+  for (const shadelab::LightSpec& light : lights) types |= 1 << static_cast<int>(light.type);
   const bool blinn_phong = options.is("specular", "blinn_phong");
   return shaders.program({"03_inverse_transpose/world_normals.vert",
                           "light_culling.frag",
-                          {std::string("SPECULAR_MODEL ") +
-                           (blinn_phong ? "SPECULAR_BLINN_PHONG" : "SPECULAR_PHONG")}});
+                          {"LIGHT_TYPES_PRESENT " + std::to_string(types),
+                           std::string("SPECULAR_MODEL ") +
+                               (blinn_phong ? "SPECULAR_BLINN_PHONG" : "SPECULAR_PHONG")}});
 }
+// [culling-program]
 
 LightListBuffers::LightListBuffers() {
   for (TextureBuffer* target : {&lights_, &indices_, &cells_}) {
@@ -235,8 +212,10 @@ void LightListBuffers::send(TextureBuffer& target, GLenum format, const void* da
                             std::size_t bytes) {
   // An empty buffer cannot back a texture; 16 zero bytes read as an empty list or no light.
   const std::size_t size = std::max<std::size_t>(bytes, 16);
+  const auto padding = target.sent.begin() + static_cast<std::ptrdiff_t>(bytes);
   if (size == target.sent.size() &&
-      (bytes == 0 || std::memcmp(target.sent.data(), data, bytes) == 0)) {
+      (bytes == 0 || std::memcmp(target.sent.data(), data, bytes) == 0) &&
+      std::all_of(padding, target.sent.end(), [](unsigned char c) { return c == 0; })) {
     return;  // a still frame sends nothing
   }
   target.sent.assign(size, 0);
@@ -252,15 +231,9 @@ void LightListBuffers::send(TextureBuffer& target, GLenum format, const void* da
 
 void LightListBuffers::upload(const std::vector<shadelab::LightSpec>& lights,
                               const LightLists& lists) {
-  if (lists.order.size() != lights.size()) {
-    throw shadelab::Error("light lists for " + std::to_string(lists.order.size()) +
-                          " lights sent with " + std::to_string(lights.size()) +
-                          " lights: build the lists for these lights, then sort_by_type()");
-  }
   std::vector<Light> packed;
   packed.reserve(lights.size());
-  for (const std::int32_t i : lists.order)
-    packed.push_back(pack_light(lights[static_cast<std::size_t>(i)]));
+  for (const shadelab::LightSpec& light : lights) packed.push_back(pack_light(light));
   send(lights_, GL_RGBA32F, packed.data(), packed.size() * sizeof(Light));
   send(indices_, GL_R32I, lists.indices.data(), lists.indices.size() * sizeof(std::int32_t));
   send(cells_, GL_RG32I, lists.cells.data(), lists.cells.size() * sizeof(glm::ivec2));

@@ -64,41 +64,19 @@ ivec2 light_list(vec3 position) {
 }
 // [light-list]
 
-// [light-runs]
-// The lights arrive sorted by type, directional, then point, then spot lights, the view's order
-// kept within each type (sort_by_type in light_lists.cpp), and so does every list. A list is
-// then at most three runs, and each run gets a loop of its own in which the light's type is a
-// constant: the compiler folds away the other types' branches (a directional light's distance
-// and attenuation, a point light's cone). On a GPU that saves a little; llvmpipe shades a SIMD
-// row of pixels at a time and runs both sides of every branch, masked, so there it saves the
-// spot's pow() for every light that is not a spot.
-// Adds entries k, k + 1, ... of the list (up to `end`) while they are lights of `type`; returns
-// the entry where the run stops.
-int add_run(inout vec3 total, int type, int k, int end, vec3 normal, vec3 position,
-            vec3 to_camera) {
-  for (; k < end; ++k) {
-    Light light = fetch_light(texelFetch(u_light_indices, k).r);
-    if (light.type != type) break;  // the next type's run begins here
-    light.type = type;  // the same value, but now a constant when the shader is compiled
+// [listed-lighting]
+// Chapter 07's sum (total_lighting), over the list's lights only: the same terms in the same
+// order, since a list keeps the view's order and leaves out only lights that add exactly 0.
+vec3 listed_lighting(vec3 normal, vec3 position, ivec2 list) {
+  vec3 to_camera = safe_normalize(u_camera_position - position);
+  vec3 total = ambient_term(u_ambient_color, u_surface_color);
+  for (int k = 0; k < list.y; ++k) {
+    Light light = fetch_light(texelFetch(u_light_indices, list.x + k).r);
     vec3 to_light;
     float factor = light_factor(light, position, to_light);
     vec3 radiance = light_radiance(light.color, light.intensity);
     total += diffuse_and_specular(normal, to_light, to_camera, radiance) * factor;
   }
-  return k;
-}
-// [light-runs]
-
-// [listed-lighting]
-// Chapter 07's sum (total_lighting) over the list's lights only, run by run: the terms of the
-// naive loop over the sorted lights, in the same order, less the lights that add exactly 0.
-vec3 listed_lighting(vec3 normal, vec3 position, ivec2 list) {
-  vec3 to_camera = safe_normalize(u_camera_position - position);
-  vec3 total = ambient_term(u_ambient_color, u_surface_color);
-  int end = list.x + list.y;
-  int k = add_run(total, LIGHT_TYPE_DIRECTIONAL, list.x, end, normal, position, to_camera);
-  k = add_run(total, LIGHT_TYPE_POINT, k, end, normal, position, to_camera);
-  add_run(total, LIGHT_TYPE_SPOT, k, end, normal, position, to_camera);
   return total;
 }
 // [listed-lighting]

@@ -6,9 +6,8 @@
 //   tiled       one list per screen tile of tile_size pixels (Olsson and Assarsson 2011): the
 //               lights whose range sphere projects onto the tile;
 //   clustered   one list per tile and slice of view depth (Olsson, Billeter and Assarsson 2012).
-// Every list keeps the lights' order (the view's, then sorted by type for the GPU), so that a
-// pixel sums the same terms in the same order as the naive loop: the image is the same to the
-// bit (tests/culling_check.cpp).
+// Every list keeps the view's order of the lights, so that a pixel sums the same terms in the
+// same order as the naive loop: the image is the same to the bit (tests/culling_check.cpp).
 #pragma once
 
 #include <glm/mat4x4.hpp>
@@ -51,9 +50,6 @@ struct LightLists {
   // The mean length of a list, each cell weighted by the pixels it covers (a tile's pixels, or a
   // tile's pixels shared among its slices; per_object: each object alike): the frame note.
   double mean_length = 0.0;
-  // Set by sort_by_type: the lights in the order the GPU gets them (order[k] is the view's index
-  // of the k-th); `indices` then count in that order.
-  std::vector<std::int32_t> order;
 };
 
 // Every light in one list (naive).
@@ -73,24 +69,20 @@ LightLists grid_lists(const std::vector<shadelab::LightSpec>& lights, const glm:
                       const TileGrid& grid, const DepthSlices& slices, const CullRule& rule,
                       const std::vector<shadelab::BoundingSphere>& objects = {});
 
-// Sorts the lights by type, directional, point, spot (stable: the view's order within a type),
-// and renumbers every list into that order, regrouped type by type. A list is then at most three
-// runs, and the shader loops over each run with code for its type alone (light_lists.glsl's
-// add_run). Every method's lists go through this, so all still sum the same terms in the same
-// order, and equal naive's image to the bit.
-void sort_by_type(const std::vector<shadelab::LightSpec>& lights, LightLists& lists);
-
-// Chapter 10's program, world normals and light_culling.frag, with the specular model that
-// `options` chose fixed when it is compiled (06_phong/specular.glsl's SPECULAR_MODEL): the other
-// model's branch folds away, where llvmpipe would run it, masked, for every light of every
-// pixel. The library builds each variant once and keeps it.
+// Chapter 10's program, world normals and light_culling.frag, compiled for what `lights` and
+// `options` use: the light types present (LIGHT_TYPES_PRESENT, common/shaders/light_type.h) and
+// the specular model (SPECULAR_MODEL, 06_phong/specular.glsl). A branch that cannot be taken
+// then folds away at compile time. On a GPU that saves little, but llvmpipe shades eight pixels
+// at once in SIMD lanes and runs both sides of every if, masked: every light would pay for each
+// type's code and both models' pow(). The library builds each variant once and keeps it.
 const shadelab::ShaderProgram& culling_program(shadelab::ShaderLibrary& shaders,
-                                               const shadelab::Options& options);
+                                               const shadelab::Options& options,
+                                               const std::vector<shadelab::LightSpec>& lights);
 
 // The texture buffers the shader reads: the lights (four RGBA32F texels each, lesson::Light's
 // 64 bytes as chapter 09 packs them, so their number is bounded by GL_MAX_TEXTURE_BUFFER_SIZE,
-// not by a uniform block's 64 KiB), the index list and the cells, from lists that went through
-// sort_by_type. Each buffer is re-sent only when it changed.
+// not by a uniform block's 64 KiB), the index list and the cells. Each is re-sent only when it
+// changed.
 class LightListBuffers {
  public:
   LightListBuffers();

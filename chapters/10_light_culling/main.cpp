@@ -67,14 +67,16 @@ class LightCulling final : public shadelab::Lesson {
     for (const shadelab::SceneObject& object : scene.objects) {
       bounds_.push_back(lesson::world_bounds(object));
     }
-    lesson::culling_program(shaders, scene.view.options);  // errors before the first frame
+    // Compile errors show before the first frame.
+    lesson::culling_program(shaders, scene.view.options, scene.view.lights);
   }
 
   void draw(const shadelab::Frame& frame) override {
     const std::vector<shadelab::LightSpec>& lights = frame.scene.view.lights;
     const lesson::ListMethod method = lesson::list_method(frame.options.choice("method"));
     const lesson::LightLists& lists = lists_for(method, frame);
-    const shadelab::ShaderProgram& shader = lesson::culling_program(*shaders_, frame.options);
+    const shadelab::ShaderProgram& shader =
+        lesson::culling_program(*shaders_, frame.options, lights);
     buffers_->upload(lights, lists);
     buffers_->bind(shader);
     lesson::set_attenuation_options(shader, frame.options);
@@ -152,7 +154,6 @@ class LightCulling final : public shadelab::Lesson {
         break;
       }
     }
-    lesson::sort_by_type(lights, lists);  // the runs the shader loops over
     built_for = std::move(key);
     return lists;
   }
