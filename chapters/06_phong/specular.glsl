@@ -9,10 +9,10 @@ uniform float u_blinn_exponent_scale;  // 4: a Blinn-Phong highlight about the s
 uniform float u_shininess;             // the object's exponent (the view's "shininess")
 uniform vec3 u_camera_position;
 
-// A program may fix the model when it is compiled (#define SPECULAR_MODEL, as chapter 10's
-// programs do) instead of reading u_specular_model per pixel. A GPU branches on a uniform for
-// free, but a software rasteriser such as llvmpipe shades pixels in SIMD lanes and runs both
-// sides of every if, masked: then both models, and both pow()s, cost every pixel.
+// A program may fix the model when it is compiled (#define SPECULAR_MODEL SPECULAR_PHONG)
+// instead of reading u_specular_model per pixel. A GPU branches on a uniform almost for free,
+// but a software rasteriser such as llvmpipe shades pixels in SIMD lanes and runs both sides of
+// every if, masked: then both models, and both pow()s, cost every pixel.
 #ifdef SPECULAR_MODEL
 #define SPECULAR_MODEL_IS(model) (SPECULAR_MODEL == (model))
 #else

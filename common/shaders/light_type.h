@@ -7,9 +7,9 @@
 #define LIGHT_TYPE_POINT 1
 #define LIGHT_TYPE_SPOT 2
 
-// A shader variant may be compiled for the light types a scene really has, one bit per type
-// (chapter 10's programs are): a branch on a type that is absent then folds away at compile
-// time. By default every type may occur.
+// A shader variant may be compiled for the light types a scene really has, one bit per type:
+// a branch on a type that is absent then folds away at compile time. By default every type may
+// occur.
 #ifndef LIGHT_TYPES_PRESENT
 #define LIGHT_TYPES_PRESENT 7
 #endif

@@ -10,6 +10,16 @@ uniform float u_blinn_exponent_scale;  // 4: a Blinn-Phong highlight about the s
 uniform float u_shininess;             // the object's exponent (the view's "shininess")
 uniform vec3 u_camera_position;
 
+// A program may fix the model when it is compiled (#define SPECULAR_MODEL SPECULAR_PHONG)
+// instead of reading u_specular_model per pixel. A GPU branches on a uniform almost for free,
+// but a software rasteriser such as llvmpipe shades pixels in SIMD lanes and runs both sides of
+// every if, masked: then both models, and both pow()s, cost every pixel.
+#ifdef SPECULAR_MODEL
+#define SPECULAR_MODEL_IS(model) (SPECULAR_MODEL == (model))
+#else
+#define SPECULAR_MODEL_IS(model) (u_specular_model == (model))
+#endif
+
 // normalize() of a zero vector divides by zero (NaN). Where a direction does not exist (a light
 // exactly at the surface point, L = -V for the half vector, the camera on the surface) this
 // returns the zero vector, so every dot product with it is 0: no light from a direction that
@@ -45,7 +55,7 @@ vec3 blinn_phong_specular(vec3 normal, vec3 to_light, vec3 to_camera, float shin
 
 // The specular term of whichever model the option chose.
 vec3 specular_term(vec3 normal, vec3 to_light, vec3 to_camera, vec3 radiance) {
-  if (u_specular_model == SPECULAR_BLINN_PHONG) {
+  if (SPECULAR_MODEL_IS(SPECULAR_BLINN_PHONG)) {
     return blinn_phong_specular(normal, to_light, to_camera, u_shininess * u_blinn_exponent_scale,
                                 radiance, u_surface_color);
   }
