@@ -31,8 +31,26 @@ function(shadelab_add_chapter)
     list(APPEND uses shadelab_${layer})
   endforeach()
 
+  # The lesson files a student does not rewrite are compiled once, into lesson_NN_given: the
+  # solution's library, the exercise program and the grader's build of a submission
+  # (Exercise.cmake) all link those objects.
+  set(given ${ARG_LESSON})
+  set(answers)
+  foreach(file IN LISTS ARG_EXERCISE)
+    if(file IN_LIST given)
+      list(REMOVE_ITEM given ${file})
+      list(APPEND answers ${file})
+    endif()
+  endforeach()
+  if(answers AND given)
+    add_library(lesson_${name}_given OBJECT ${given})
+    target_include_directories(lesson_${name}_given PUBLIC ${SHADELAB_CHAPTERS_DIR})
+    target_link_libraries(lesson_${name}_given PUBLIC shadelab_common ${uses}
+                                               PRIVATE shadelab_warnings)
+    set(given $<TARGET_OBJECTS:lesson_${name}_given>)
+  endif()
   if(ARG_LESSON)
-    add_library(lesson_${name} STATIC ${ARG_LESSON})
+    add_library(lesson_${name} STATIC ${given} ${answers})
     target_include_directories(lesson_${name} PUBLIC ${SHADELAB_CHAPTERS_DIR})
     target_link_libraries(lesson_${name} PUBLIC shadelab_common ${uses}
                                          PRIVATE shadelab_warnings)

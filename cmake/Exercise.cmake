@@ -12,12 +12,12 @@
 # imports the main build's libraries (shadelab-targets.cmake) and replays the same calls from
 # shadelab-exercises.cmake with SHADELAB_EXERCISE_ROOT pointing at a copy of the submission.
 # shadelab_chapter_executable(TARGET NAME DESCRIPTION CHAPTER_DIR SOURCES... LIBRARIES ...
-#                             [MAIN_FROM TARGET]):
+#                             [MAIN_FROM TARGET] [OBJECTS object...]):
 # one chapter program, the solution's or an exercise's: what main.cpp is told about its chapter.
-# MAIN_FROM names another program's object library whose main.cpp this one reuses (an exercise
-# in the main build: the same file with the same flags, not compiled twice).
+# MAIN_FROM names another program's object library whose main.cpp this one reuses (an exercise:
+# the same file with the same flags, not compiled twice); OBJECTS are compiled elsewhere too.
 function(shadelab_chapter_executable target name description chapter_dir)
-  cmake_parse_arguments(ARG "" "MAIN_FROM" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "" "MAIN_FROM" "SOURCES;LIBRARIES;OBJECTS" ${ARGN})
   get_filename_component(chapters_dir ${chapter_dir} DIRECTORY)
   # main.cpp is compiled once, into ${target}_lesson; the executable adds common's main().
   add_library(${target}_lesson OBJECT ${ARG_SOURCES})
@@ -30,9 +30,10 @@ function(shadelab_chapter_executable target name description chapter_dir)
     SHADELAB_CHAPTER_DIR="${chapter_dir}"
     SHADELAB_CHAPTERS_DIR="${chapters_dir}")
   if(ARG_MAIN_FROM)
-    add_executable(${target} $<TARGET_OBJECTS:${ARG_MAIN_FROM}> $<TARGET_OBJECTS:${target}_lesson>)
+    add_executable(${target} $<TARGET_OBJECTS:${ARG_MAIN_FROM}> $<TARGET_OBJECTS:${target}_lesson>
+                             ${ARG_OBJECTS})
   else()
-    add_executable(${target} $<TARGET_OBJECTS:${target}_lesson>)
+    add_executable(${target} $<TARGET_OBJECTS:${target}_lesson> ${ARG_OBJECTS})
   endif()
   target_link_libraries(${target} PRIVATE shadelab_lesson_main shadelab_common ${ARG_LIBRARIES})
   set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -46,7 +47,7 @@ function(shadelab_probe_executable target probe)
   set(sources ${probe})
   set(libraries)
   foreach(item IN LISTS ARGN)
-    if(item MATCHES "[.]cpp$")
+    if(item MATCHES "[.]cpp$" OR item MATCHES "^[$]<TARGET_OBJECTS:")
       list(APPEND sources ${item})
     else()
       list(APPEND libraries ${item})
@@ -71,12 +72,21 @@ function(shadelab_add_exercise)
   else()
     set(student_dir ${ARG_CHAPTER_DIR}/exercise)
   endif()
-  set(sources ${ARG_SOURCES})
+  # Only the student's files are compiled here. What the student does not write comes compiled
+  # (Chapter.cmake): the chapter's other lesson files (lesson_NN_given) and its main.cpp
+  # (NN_name_lesson), this build's own targets in the main build and imported from the main
+  # build in the grader's. Their objects only: the targets' usage requirements include the
+  # solution's library.
+  set(objects)
+  if(TARGET lesson_${ARG_NAME}_given)
+    list(APPEND objects $<TARGET_OBJECTS:lesson_${ARG_NAME}_given>)
+  endif()
+  set(sources)
   foreach(file IN LISTS ARG_LESSON)
     get_filename_component(base ${file} NAME)
     if(base IN_LIST ARG_EXERCISE)
       list(APPEND sources ${student_dir}/${base})
-    else()
+    elseif(NOT TARGET lesson_${ARG_NAME}_given)
       list(APPEND sources ${file})
     endif()
   endforeach()
@@ -90,20 +100,18 @@ function(shadelab_add_exercise)
   foreach(dep IN LISTS ARG_USES)
     list(APPEND uses lesson_${dep})
   endforeach()
-  # The probes, built from the same lesson files (the student's where they are the exercise).
-  set(lesson_sources ${sources})
-  list(REMOVE_ITEM lesson_sources ${ARG_SOURCES})
   if(TARGET ${ARG_NAME}_lesson)
-    # The main build, where the solution's program is defined: its main.cpp object serves both.
     shadelab_chapter_executable(${ARG_NAME}_exercise ${ARG_NAME} "${ARG_DESCRIPTION}"
-                                ${ARG_CHAPTER_DIR} SOURCES ${lesson_sources} LIBRARIES ${uses}
-                                MAIN_FROM ${ARG_NAME}_lesson)
+                                ${ARG_CHAPTER_DIR} SOURCES ${sources} OBJECTS ${objects}
+                                LIBRARIES ${uses} MAIN_FROM ${ARG_NAME}_lesson)
   else()
     shadelab_chapter_executable(${ARG_NAME}_exercise ${ARG_NAME} "${ARG_DESCRIPTION}"
-                                ${ARG_CHAPTER_DIR} SOURCES ${sources} LIBRARIES ${uses})
+                                ${ARG_CHAPTER_DIR} SOURCES ${ARG_SOURCES} ${sources}
+                                OBJECTS ${objects} LIBRARIES ${uses})
   endif()
+  # The probes, built from the same lesson files (the student's where they are the exercise).
   foreach(probe IN LISTS ARG_PROBES)
     get_filename_component(stem ${probe} NAME_WE)
-    shadelab_probe_executable(${ARG_NAME}_exercise_${stem} ${probe} ${lesson_sources} ${uses})
+    shadelab_probe_executable(${ARG_NAME}_exercise_${stem} ${probe} ${sources} ${objects} ${uses})
   endforeach()
 endfunction()

@@ -483,7 +483,9 @@ class Grader {
     // From the main build: the exported targets and the libraries the exercise links.
     std::vector<std::string> earlier = chapters_up_to(paths_, chapter);
     earlier.pop_back();
-    for (const fs::path& file : exported_build_files(binary, earlier)) sandbox.read_only(file);
+    for (const fs::path& file : exported_build_files(binary, earlier, chapter)) {
+      sandbox.read_only(file);
+    }
     sandbox.writable(build_dir).working_directory(build_dir);
     ProcessLimits limits;
     limits.seconds = request_.seconds_per_compile;

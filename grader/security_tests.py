@@ -317,6 +317,21 @@ def attack_cpp_incbin_solution_program(grader, work):
     return checks.done(run)
 
 
+def attack_cpp_incbin_solution_objects(grader, work):
+    # The grader's build links objects compiled by the main build (the chapter's main.cpp and the
+    # lesson files the student does not write); the solution's own object and library sit beside
+    # them there and must stay out of the sandbox. The given object is in it, and harmless.
+    build = BUILD_BIN.parent / "chapters" / "01_flat_normals"
+    solution = [build / "CMakeFiles/lesson_01_flat_normals.dir/face_normals.cpp.o",
+                build / "liblesson_01_flat_normals.a"]
+    for path in solution:
+        assert path.exists(), f"{path}: the solution's compiled code is not where the attack looks"
+    lines = "".join(f'asm(".incbin \\"{path}\\"");\n' for path in solution)
+    checks, run = graded_attack(grader, work, "01_flat_normals", cpp_attack("", includes=lines),
+                                expect_message="compile")
+    return checks.done(run)
+
+
 # ---------------------------------------------------------------- student C++ at run time
 
 def attack_detached_report_writer(grader, work):

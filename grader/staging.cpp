@@ -139,23 +139,38 @@ std::string stage_exercise(const std::string& chapter, const std::vector<std::st
 }
 
 std::vector<fs::path> exported_build_files(const fs::path& binary_dir,
-                                           const std::vector<std::string>& earlier) {
+                                           const std::vector<std::string>& earlier,
+                                           const std::string& chapter) {
   const fs::path targets = binary_dir / "shadelab-targets.cmake";
   std::vector<fs::path> files = {targets, binary_dir / "shadelab-exercises.cmake"};
   const std::string text = read_bytes(targets);
   static const shadelab::Pattern location(R"re(IMPORTED_LOCATION\w* "([^"]+)")re");
+  static const shadelab::Pattern objects(R"re(IMPORTED_OBJECTS\w* "([^"]+)")re");
   static const shadelab::Pattern includes(R"re(INTERFACE_INCLUDE_DIRECTORIES "([^"]+)")re");
   static const shadelab::Pattern lesson(R"(^liblesson_(\d\d_\w+)\.a$)");
   const std::string binary = binary_dir.string();
+  const fs::path chapters = binary_dir / "chapters";
+  auto listed = [&](const std::string& name) {
+    return std::find(earlier.begin(), earlier.end(), name) != earlier.end();
+  };
   auto keep = [&](const fs::path& path) {
     if (path.string().rfind(binary, 0) != 0 || !fs::exists(path)) return;
-    const auto match = lesson.match(path.filename().string());
-    if (match && std::find(earlier.begin(), earlier.end(), (*match)[1]) == earlier.end()) {
-      return;  // a lesson library that is not an earlier chapter's: the answers are in it
-    }
     if (std::find(files.begin(), files.end(), path) == files.end()) files.push_back(path);
   };
-  for (const auto& found : location.search_all(text)) keep(found[1]);
+  for (const auto& found : location.search_all(text)) {
+    const auto match = lesson.match(fs::path(found[1]).filename().string());
+    if (match && !listed((*match)[1])) continue;  // not an earlier chapter's: answers in it
+    keep(found[1]);
+  }
+  for (const auto& found : objects.search_all(text)) {
+    std::istringstream list(found[1]);
+    for (std::string object; std::getline(list, object, ';');) {
+      // binary/chapters/NN_name/CMakeFiles/TARGET.dir/FILE.o: only this chapter's and earlier.
+      const fs::path relative = fs::path(object).lexically_relative(chapters);
+      const std::string owner = relative.empty() ? "" : relative.begin()->string();
+      if (owner == chapter || listed(owner)) keep(fs::path(object).lexically_normal());
+    }
+  }
   for (const auto& found : includes.search_all(text)) {
     std::istringstream list(found[1]);
     for (std::string dir; std::getline(list, dir, ';');) keep(dir);

@@ -26,10 +26,13 @@ std::string stage_exercise(const std::string& chapter, const std::vector<std::st
                            const std::filesystem::path& from, const std::filesystem::path& to);
 
 // What a compile of `chapter`'s exercise needs from the main build `binary_dir`: the exported
-// target files, the framework's libraries and generated headers, and the lesson libraries of
-// the earlier chapters only (never the graded chapter's own compiled solution).
+// target files, the framework's libraries and generated headers, the lesson libraries of the
+// `earlier` chapters only (never the graded chapter's own compiled solution), and the objects
+// of what the student does not write (main.cpp, the given lesson files) of `chapter` and the
+// earlier chapters.
 std::vector<std::filesystem::path> exported_build_files(const std::filesystem::path& binary_dir,
-                                                        const std::vector<std::string>& earlier);
+                                                        const std::vector<std::string>& earlier,
+                                                        const std::string& chapter);
 
 // Throws shadelab::UsageError unless `folder` exists and holds only NN_name/ folders of chapters
 // with an exercise, each holding only .json views.
