@@ -524,10 +524,22 @@ int main(int argc, char** argv) {
     write_csv(results, machine, fs::path(out) / "bench.csv");
     write_svg(results, machine, fs::path(out) / "bench.svg");
     std::cout << "machine: " << machine.renderer << "; " << machine.cpu << "\n";
+    // Times to four significant digits, whatever the scale (a normal matrix takes nanoseconds,
+    // a frame of 4096 lights a second), errors to fixed decimals; "-" where a row has no such
+    // figure (the CSV says -1).
+    const auto figure = [](double value, int digits, bool significant) {
+      std::array<char, 32> text{};
+      if (value < 0) return std::string("-");
+      std::snprintf(text.data(), text.size(), significant ? "%.*g" : "%.*f", digits, value);
+      return std::string(text.data());
+    };
     for (const Result& r : results) {
-      std::printf("%-20s %-36s %5d %10.4f ms [%.4f, %.4f] cpu %9.3f  max %6.1f  rmse %7.3f\n",
-                  r.suite.c_str(), r.variant.c_str(), r.lights, r.time.median_ms, r.time.p10_ms,
-                  r.time.p90_ms, r.time.cpu_median_ms, r.max_8bit, r.rmse_8bit);
+      const auto time = [&](double ms) { return figure(ms, 4, true); };
+      std::printf("%-20s %-36s %5d %10s ms [%s, %s] cpu %9s  max %6s  rmse %7s\n",
+                  r.suite.c_str(), r.variant.c_str(), r.lights, time(r.time.median_ms).c_str(),
+                  time(r.time.p10_ms).c_str(), time(r.time.p90_ms).c_str(),
+                  time(r.time.cpu_median_ms).c_str(), figure(r.max_8bit, 1, false).c_str(),
+                  figure(r.rmse_8bit, 3, false).c_str());
     }
     std::cout << "wrote " << (fs::path(out) / "bench.csv").string() << " and "
               << (fs::path(out) / "bench.svg").string() << "\n";
