@@ -588,8 +588,9 @@ class Grader {
     return image;
   }
 
-  // What the cached mistake images depend on besides the mistake and the view: the grader and
-  // the solution programs.
+  // What the cached mistake images depend on besides the mistake and the view: the grader, the
+  // solution programs, and the files they read at run time (every chapter's shaders and views,
+  // the framework's shaders, the textures), so that an edited shader is never shown stale.
   const std::string& build_digest() {
     if (build_digest_.empty()) {
       Digest digest;
@@ -597,6 +598,9 @@ class Grader {
       for (const auto& entry : fs::directory_iterator(paths_.binary_dir / "bin")) {
         digest.add(entry.path().filename().string());
         digest.add_file(entry.path());
+      }
+      for (const char* folder : {"chapters", "common/shaders", "assets"}) {
+        digest.add_tree(paths_.source_dir / folder);
       }
       build_digest_ = digest.hex();
     }
