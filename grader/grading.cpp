@@ -88,7 +88,7 @@ std::string read_description(const fs::path& view) {
   return {};
 }
 
-// Keeps the compiler's lines about the student's files, naming them as the student does.
+// Names the student's files in a process's output as the student does.
 std::string rename_paths(std::string text, const std::vector<std::pair<fs::path, fs::path>>& map) {
   for (const auto& [from, to] : map) {
     const std::string a = from.string();
@@ -97,6 +97,11 @@ std::string rename_paths(std::string text, const std::vector<std::pair<fs::path,
       text.replace(at, a.size(), b);
     }
   }
+  return text;
+}
+
+// A process's output as a report shows it: its first 6000 characters.
+std::string shorten(const std::string& text) {
   const std::size_t limit = 6000;
   return text.size() > limit ? text.substr(0, limit) + "\n[...]" : text;
 }
@@ -388,7 +393,7 @@ class Grader {
     CaseResult result = check_result(check);
     result.seconds = seconds_since(start);
     result.passed = run.succeeded();
-    result.details = rename_paths(run.output, paths_for(check.chapter));
+    result.details = shorten(rename_paths(run.output, paths_for(check.chapter)));
     if (result.passed) {
       result.message = "passed";
     } else if (run.timed_out || run.signal != 0) {
@@ -457,16 +462,26 @@ class Grader {
       executables_[chapter] = exe;
       return {};
     }
+    // The lines about the student's files: by their staged path, or by the tutorial's path,
+    // which inside the sandbox is the student's file too (a file that includes itself that way
+    // fails in there, not in the staged copy).
+    std::vector<std::string> theirs = {staged(chapter).string()};
+    for (const std::string& file : exercise_files(paths_, chapter)) {
+      theirs.push_back((chapters_dir_ / chapter / file).string());
+    }
     std::string mine;
     std::istringstream lines(compiled.output);
     for (std::string line; std::getline(lines, line);) {
-      if (line.find(staged(chapter).string()) != std::string::npos) mine += line + "\n";
+      const auto names = [&](const std::string& path) { return line.find(path) != line.npos; };
+      if (std::any_of(theirs.begin(), theirs.end(), names)) mine += line + "\n";
     }
-    details_[chapter] = rename_paths(mine.empty() ? compiled.output : mine, paths_for(chapter));
+    const std::string renamed =
+        rename_paths(mine.empty() ? compiled.output : mine, paths_for(chapter));
+    details_[chapter] = shorten(renamed);
     if (compiled.timed_out) {
       return "does not compile: the build " + compiled.describe(request_.seconds_per_compile);
     }
-    return "does not compile: " + first_error_line(details_[chapter]);
+    return "does not compile: " + first_error_line(renamed);
   }
 
   // Configures and builds CHAPTER_exercise from `submission`/CHAPTER/ into `build_dir`.
@@ -610,8 +625,13 @@ class Grader {
   // How the student's files are named in messages: as the student knows them.
   [[nodiscard]] std::vector<std::pair<fs::path, fs::path>> paths_for(
       const std::string& chapter) const {
-    return {{staged(chapter), submitted_from(chapter)},
-            {kInsideSubmission, submitted_from(chapter)}};
+    std::vector<std::pair<fs::path, fs::path>> map = {{staged(chapter), submitted_from(chapter)},
+                                                      {kInsideSubmission, submitted_from(chapter)}};
+    // In the sandbox the tutorial's path of an exercise file is the student's file.
+    for (const std::string& file : exercise_files(paths_, chapter)) {
+      map.emplace_back(chapters_dir_ / chapter / file, submitted_from(chapter) / file);
+    }
+    return map;
   }
 
   static CaseResult new_case(const Case& c) {
@@ -683,7 +703,7 @@ class Grader {
     result.seconds = seconds_since(start);
     if (!run.succeeded()) {
       // The chapter's own one-line error (a shader's file:line, say) names the student's file.
-      result.details = rename_paths(run.output, paths_for(chapter));
+      result.details = shorten(rename_paths(run.output, paths_for(chapter)));
       result.message = "the render " + run.describe(request_.seconds_per_render);
       if (const std::string first = result.details.substr(0, result.details.find('\n'));
           !first.empty()) {

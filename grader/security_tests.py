@@ -305,7 +305,12 @@ def attack_cpp_include_spliced(grader, work):
     def prepare(folder):
         (folder / "face_normals.cpp").write_text(
             f'#include \\\n"{CHAPTERS}/01_flat_normals/face_normals.cpp"\n')
-    checks, run = graded_attack(grader, work, "01_flat_normals", prepare, expect_message="compile")
+    # Fails to compile, and the message names the student's file and line (the compiler's
+    # error is about the tutorial's path, which in the sandbox is that file).
+    checks, run = graded_attack(grader, work, "01_flat_normals", prepare,
+                                expect_message="does not compile: ")
+    checks.expect("face_normals.cpp:2:" in run.messages("01_flat_normals"),
+                  f"the message names face_normals.cpp:2: {run.messages('01_flat_normals')[:200]}")
     return checks.done(run)
 
 
