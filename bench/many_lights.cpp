@@ -148,7 +148,6 @@ class ListedLights : public shadelab::Lesson {
     program.set("u_tile_size", 1);
     program.set("u_tiles_x", frame.size.x);
     program.set("u_tiles_y", frame.size.y);
-    program.set("u_output", 0);
     objects_.draw_without_lights(program, frame, [&](std::size_t object) {
       if (per_pixel_) return;
       program.set("u_list_offset", lists_.cells.at(object).x);

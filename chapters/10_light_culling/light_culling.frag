@@ -5,9 +5,13 @@
 #include "08_point_and_spot_lights/spot.glsl"
 #include "light_lists.glsl"
 
+// What the program draws, fixed when it is compiled (lesson::culling_program), so that the
+// debug output costs a shaded frame nothing: OUTPUT_SHADED unless the program defines OUTPUT.
 #define OUTPUT_SHADED 0
 #define OUTPUT_HEAT_MAP 1
-uniform int u_output;
+#ifndef OUTPUT
+#define OUTPUT OUTPUT_SHADED
+#endif
 
 in vec3 v_normal;
 in vec3 v_world_position;
@@ -15,9 +19,9 @@ out vec4 o_color;
 
 void main() {
   ivec2 list = light_list(v_world_position);
-  if (u_output == OUTPUT_HEAT_MAP) {
-    o_color = vec4(heat_map(list.y), 1.0);
-    return;
-  }
+#if OUTPUT == OUTPUT_HEAT_MAP
+  o_color = vec4(heat_map(list.y), 1.0);
+#else
   o_color = vec4(listed_lighting(normalize(v_normal), v_world_position, list), 1.0);
+#endif
 }

@@ -186,11 +186,15 @@ const shadelab::ShaderProgram& culling_program(shadelab::ShaderLibrary& shaders,
   int types = 0;  // one bit per light type present (LIGHT_TYPES_PRESENT in light_type.h)
   for (const shadelab::LightSpec& light : lights) types |= 1 << static_cast<int>(light.type);
   const bool blinn_phong = options.is("specular", "blinn_phong");
+  // The chapter's "output" option (a lesson that does not declare it draws shaded).
+  const bool heat_map = options.spec("output") != nullptr && options.is("output", "heat_map");
   return shaders.program({"03_inverse_transpose/world_normals.vert",
                           "light_culling.frag",
                           {"LIGHT_TYPES_PRESENT " + std::to_string(types),
                            std::string("SPECULAR_MODEL ") +
-                               (blinn_phong ? "SPECULAR_BLINN_PHONG" : "SPECULAR_PHONG")}});
+                               (blinn_phong ? "SPECULAR_BLINN_PHONG" : "SPECULAR_PHONG"),
+                           std::string("OUTPUT ") +
+                               (heat_map ? "OUTPUT_HEAT_MAP" : "OUTPUT_SHADED")}});
 }
 // [culling-program]
 

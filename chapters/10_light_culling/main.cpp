@@ -94,7 +94,6 @@ class LightCulling final : public shadelab::Lesson {
     shader.set("u_view_forward", view_forward(frame));
     shader.set("u_list_offset", 0);
     shader.set("u_list_count", lists.cells.empty() ? 0 : lists.cells[0].y);
-    shader.set("u_output", frame.options.is("output", "heat_map") ? 1 : 0);
     shader.set("u_heat_scale", frame.options.number("heat_scale"));
     objects_.draw_without_lights(shader, frame, [&](std::size_t object) {
       if (method != lesson::ListMethod::per_object) return;
