@@ -3,9 +3,10 @@
 // block goes unused here and the compiler drops it) and 08's spot.glsl for the lighting.
 
 // [light-texture]
-// lesson::Light's 64 bytes are four RGBA32F texels (light_lists.cpp sends chapter 09's packed
-// structs as they are): a texture buffer holds as many as GL_MAX_TEXTURE_BUFFER_SIZE allows
-// (at least 65536 texels in OpenGL 3.3, 16384 lights), where a uniform block stops at 64 KiB.
+// lesson::Light's 64 bytes are four RGBA32F texels (light_list_buffers.cpp sends chapter
+// 09's packed structs as they are): a texture buffer holds as many as
+// GL_MAX_TEXTURE_BUFFER_SIZE allows (at least 65536 texels in OpenGL 3.3, 16384 lights), where
+// a uniform block stops at 64 KiB.
 uniform samplerBuffer u_light_texture;
 
 Light fetch_light(int index) {
