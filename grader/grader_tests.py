@@ -126,7 +126,8 @@ def edit(path, find, replace):
 def test_failures(grader, work):
     sub = solution_submission(work / "sub")
     # A C++ exercise that crashes, one that does not compile, a shader that does not compile,
-    # one that never ends, one that writes NaN, and a missing file.
+    # one that never ends, one that writes NaN, a missing file, and (below) a disk filler and a
+    # misnamed function.
     edit(sub / "01_flat_normals/face_normals.cpp", "const glm::vec3 perpendicular",
          "if (a.x > -1e30F) *static_cast<volatile int*>(nullptr) = 1;\n  const glm::vec3 perpendicular")
     edit(sub / "03_inverse_transpose/normal_matrix.cpp", "const float det =", "const float det = oops +")
@@ -146,6 +147,9 @@ def test_failures(grader, work):
          "    static char block[1 << 20];\n    for (int i = 0; i < 4096; ++i) std::fwrite(block, 1, sizeof block, f);\n"
          "    std::fclose(f);\n  }")
     edit(sub / "09_light_structs/light_buffer.cpp", "#include <cstring>", "#include <cstdio>\n#include <cstring>")
+    # A C++ exercise whose function is misnamed: it compiles, and the link fails where the
+    # chapter's given code calls it.
+    edit(sub / "10_light_culling/tile_bounds.cpp", "TileRange sphere_tiles(", "TileRange sphere_tile(")
     code, report, output = grade(grader, "--submission", sub, "--timeout", "4", out=work / "out")
     checks = Checks()
     checks.expect(code == 1, f"exit 1 when something fails (got {code})")
@@ -166,6 +170,9 @@ def test_failures(grader, work):
                   "a missing file is named")
     checks.expect("signal" in messages["09_light_structs"] and "File size" in messages["09_light_structs"],
                   "writing a huge file is stopped by the file size limit")
+    checks.expect("undefined" in messages["10_light_culling"] and
+                  "sphere_tiles" in messages["10_light_culling"],
+                  "a link error names the missing function")
     for name in ("07_attenuation", "08_point_and_spot_lights"):
         checks.expect(chapter(report, name)["score"] == 1.0, f"{name} is still graded and passes")
     return checks.done(output)

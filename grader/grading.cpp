@@ -106,14 +106,23 @@ std::string shorten(const std::string& text) {
   return text.size() > limit ? text.substr(0, limit) + "\n[...]" : text;
 }
 
-std::string first_error_line(const std::string& output) {
-  static const shadelab::Pattern error(R"(^(.*?:\d+:\d+: (fatal )?error: .*)$)");
+// The first error in a build's output that a student can act on: the compiler's
+// "file:line:col: error: ...", the linker's (GNU ld's "undefined reference to ..." and "multiple
+// definition of ...", lld's "undefined symbol: ..." and "duplicate symbol: ...": a function
+// renamed, left out or defined twice), or the assembler's "Error: ...".
+// Empty when there is none.
+std::string first_error(const std::string& output) {
+  static const shadelab::Pattern compiler(R"(^(.*?:\d+:\d+: (fatal )?error: .*)$)");
+  static const shadelab::Pattern linker(R"(((undefined reference to|multiple definition of|)"
+                                        R"(undefined symbol:|duplicate symbol:) .*)$)");
+  static const shadelab::Pattern assembler(R"(^.*?:\d+: Error: (.*)$)");
   std::istringstream lines(output);
-  std::string line;
-  while (std::getline(lines, line)) {
-    if (const auto match = error.match(line)) return (*match)[1];
+  for (std::string line; std::getline(lines, line);) {
+    if (const auto match = compiler.match(line)) return (*match)[1];
+    if (const auto match = linker.search(line)) return (*match)[1];
+    if (const auto match = assembler.match(line)) return "the assembler: " + (*match)[1];
   }
-  return "the build failed";
+  return {};
 }
 
 // A private folder for one grading run, removed when the run ends. It is outside --out, so a
@@ -475,13 +484,19 @@ class Grader {
       const auto names = [&](const std::string& path) { return line.find(path) != line.npos; };
       if (std::any_of(theirs.begin(), theirs.end(), names)) mine += line + "\n";
     }
-    const std::string renamed =
-        rename_paths(mine.empty() ? compiled.output : mine, paths_for(chapter));
-    details_[chapter] = shorten(renamed);
+    std::string shown = rename_paths(mine.empty() ? compiled.output : mine, paths_for(chapter));
+    std::string error = first_error(shown);
+    if (error.empty()) {
+      // Not in the lines about the student's files: the linker reports a missing function
+      // against the objects that call it, the assembler against a temporary file.
+      shown = rename_paths(compiled.output, paths_for(chapter));
+      error = first_error(shown);
+    }
+    details_[chapter] = shorten(shown);
     if (compiled.timed_out) {
       return "does not compile: the build " + compiled.describe(request_.seconds_per_compile);
     }
-    return "does not compile: " + first_error_line(renamed);
+    return "does not compile: " + (error.empty() ? std::string("the build failed") : error);
   }
 
   // Configures and builds CHAPTER_exercise from `submission`/CHAPTER/ into `build_dir`.
