@@ -54,13 +54,26 @@ ParsedObj parse_obj(const std::filesystem::path& path) {
   return obj;
 }
 
-// A texture as an .mtl names it: backslashes are Windows' folder separators, and the path is
-// relative to `folder`. Empty when the material names none.
-std::filesystem::path texture_file(const std::filesystem::path& folder, std::string name) {
+// A texture as an .mtl names it, relative to `folder`. Empty when the material names none.
+std::filesystem::path texture_file(const std::filesystem::path& folder, const std::string& name) {
   if (name.empty()) return {};
-  std::replace(name.begin(), name.end(), '\\', '/');
-  while (!name.empty() && (name.back() == ' ' || name.back() == '\r')) name.pop_back();
-  return (folder / name).lexically_normal();
+  return (folder / mtl_texture_name(name)).lexically_normal();
+}
+
+// The names tinyobjloader gives each usemtl line whose material its .mtl lacks, each once.
+std::vector<std::string> unknown_material_names(const std::string& warning) {
+  static const std::string before = "material [ '";
+  static const std::string after = "' ] not found in .mtl";
+  std::vector<std::string> names;
+  for (std::size_t at = 0; (at = warning.find(before, at)) != std::string::npos;) {
+    at += before.size();
+    const std::size_t end = warning.find(after, at);
+    if (end == std::string::npos) break;
+    std::string name = warning.substr(at, end - at);
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+    at = end;
+  }
+  return names;
 }
 
 glm::vec3 vec3_of(const tinyobj::real_t* values) { return {values[0], values[1], values[2]}; }
@@ -71,22 +84,42 @@ std::vector<ObjMaterial> load_obj_materials(const std::filesystem::path& path,
                                             std::vector<std::string>& warnings) {
   const ParsedObj obj = parse_obj(path);
   // tinyobjloader warns of a missing .mtl ("Material file [ x ] not found") and goes on.
-  if (obj.warning.find("not found") != std::string::npos) {
-    warnings.push_back(path.string() + ": " + first_line(obj.warning) +
+  if (const std::size_t at = obj.warning.find("Material file ["); at != std::string::npos) {
+    warnings.push_back(path.string() + ": " + first_line(obj.warning.substr(at)) +
                        "; its objects keep the view's colour");
   }
+  // Material ids in order of first use; -1 for the faces that use none of the .mtl's.
   std::vector<int> used;
   for (const tinyobj::shape_t& shape : obj.shapes) {
-    for (const int id : shape.mesh.material_ids) {
-      if (id >= 0 && static_cast<std::size_t>(id) < obj.materials.size() &&
-          std::find(used.begin(), used.end(), id) == used.end()) {
-        used.push_back(id);
-      }
+    for (int id : shape.mesh.material_ids) {
+      if (id < 0 || static_cast<std::size_t>(id) >= obj.materials.size()) id = -1;
+      if (std::find(used.begin(), used.end(), id) == used.end()) used.push_back(id);
     }
+  }
+  // A file whose faces use no material is one object, as a file without an .mtl is.
+  if (std::find_if(used.begin(), used.end(), [](int id) { return id >= 0; }) == used.end()) {
+    return {};
+  }
+  if (used.size() > kMaxObjMaterials) {
+    throw Error(path.string() + ": its faces use " + std::to_string(used.size()) +
+                " materials, more than the " + std::to_string(kMaxObjMaterials) +
+                " a scene takes (each is an object of its own): merge materials in a modelling "
+                "program");
+  }
+  for (const std::string& name : unknown_material_names(obj.warning)) {
+    warnings.push_back(path.string() + ": usemtl " + name +
+                       " names no material of its .mtl; those faces keep the view's material");
   }
   std::vector<ObjMaterial> materials;
   const std::filesystem::path folder = path.parent_path();
   for (const int id : used) {
+    if (id < 0) {
+      ObjMaterial none;
+      none.name = kFacesWithoutMaterial;
+      none.given = false;
+      materials.push_back(std::move(none));
+      continue;
+    }
     const tinyobj::material_t& m = obj.materials[static_cast<std::size_t>(id)];
     ObjMaterial material;
     material.name = m.name;
@@ -122,15 +155,21 @@ MeshData load_obj(const std::filesystem::path& path, const std::string& material
   std::vector<tinyobj::shape_t>& shapes = obj.shapes;
   if (!material.empty()) {
     // Only the faces of `material` (triangles: three corners a face).
+    // kFacesWithoutMaterial: -1, which stands for every id the .mtl has no material for.
+    const int count = static_cast<int>(obj.materials.size());
     int id = -1;
-    for (std::size_t i = 0; i < obj.materials.size(); ++i) {
-      if (obj.materials[i].name == material) id = static_cast<int>(i);
+    for (int i = 0; i < count; ++i) {
+      if (obj.materials[static_cast<std::size_t>(i)].name == material) id = i;
     }
-    if (id < 0) throw Error(name + ": the file's .mtl has no material '" + material + "'");
+    if (id < 0 && material != kFacesWithoutMaterial) {
+      throw Error(name + ": the file's .mtl has no material '" + material + "'");
+    }
     for (tinyobj::shape_t& shape : shapes) {
       std::vector<tinyobj::index_t> kept;
       for (std::size_t face = 0; face < shape.mesh.material_ids.size(); ++face) {
-        if (shape.mesh.material_ids[face] != id) continue;
+        int face_id = shape.mesh.material_ids[face];
+        if (face_id >= count) face_id = -1;
+        if (face_id != id) continue;
         for (std::size_t k = 0; k < 3 && face * 3 + k < shape.mesh.indices.size(); ++k) {
           kept.push_back(shape.mesh.indices[face * 3 + k]);
         }
@@ -197,6 +236,43 @@ MeshData load_obj(const std::filesystem::path& path, const std::string& material
     }
   }
   return mesh;
+}
+
+std::filesystem::path mtl_texture_name(std::string name) {
+  std::replace(name.begin(), name.end(), '\\', '/');
+  while (!name.empty() && (name.back() == ' ' || name.back() == '\r')) name.pop_back();
+  return name;
+}
+
+std::optional<MtlTextureStatement> mtl_texture_statement(const std::string& line) {
+  // tinyobjloader's LoadMtl: trailing blanks, then the line's end, go; leading blanks are
+  // skipped; a keyword counts when a blank follows it.
+  std::string text = line.substr(0, line.find_last_not_of(" \t") + 1);
+  if (!text.empty() && text.back() == '\n') text.pop_back();
+  if (!text.empty() && text.back() == '\r') text.pop_back();
+  const std::size_t start = text.find_first_not_of(" \t");
+  if (start == std::string::npos) return std::nullopt;
+  static const std::pair<const char*, bool> keywords[] = {
+      {"map_Ka", false},  {"map_Kd", true},    {"map_Ks", true},    {"map_Ns", false},
+      {"map_bump", true}, {"map_Bump", true},  {"bump", true},      {"map_d", false},
+      {"map_disp", false}, {"map_Disp", false}, {"disp", false},    {"refl", false},
+      {"map_Pr", true},   {"map_Pm", true},    {"map_Ps", false},   {"map_Ke", true},
+      {"norm", true}};
+  for (const auto& [keyword, read] : keywords) {
+    const std::size_t length = std::char_traits<char>::length(keyword);
+    if (text.compare(start, length, keyword) != 0 || start + length >= text.size() ||
+        (text[start + length] != ' ' && text[start + length] != '\t')) {
+      continue;
+    }
+    MtlTextureStatement statement{keyword, {}, text.size(), read};
+    tinyobj::texture_option_t options{};
+    if (tinyobj::ParseTextureNameAndOption(&statement.name, &options,
+                                           text.c_str() + start + length + 1)) {
+      statement.name_at = text.size() - statement.name.size();
+    }
+    return statement;
+  }
+  return std::nullopt;
 }
 
 }  // namespace shadelab

@@ -385,7 +385,8 @@ std::vector<ObjectSpec> expand_materials(const ObjectSpec& object, const ObjectR
     if (!object.material.empty() && material.name != object.material) continue;
     ObjectSpec part = object;
     part.material = material.name;
-    apply_material(material, reader, part, warnings);
+    // The faces without a material wear the view's values and the chapter's defaults.
+    if (material.given) apply_material(material, reader, part, warnings);
     objects.push_back(std::move(part));
   }
   if (!object.material.empty() && objects.empty()) {

@@ -113,4 +113,73 @@ TEST_SUITE("framework") {
                                          folder.path / "view.json", textured_schema()),
                     shadelab::Error);
   }
+
+  TEST_CASE("faces without a material, and a usemtl the .mtl lacks, are kept, warned of once") {
+    const MaterialFolder folder;
+    // Two faces before any usemtl, one of "Left", two of a name quad.mtl does not declare
+    // (twice), one of "Right".
+    std::ofstream(folder.path / "mixed.obj") << "mtllib quad.mtl\n"
+                                                "v -1 0 -1\nv 1 0 -1\nv 1 0 1\nv -1 0 1\n"
+                                                "f 1 4 3\nf 1 3 2\n"
+                                                "usemtl Left\nf 1 4 3\n"
+                                                "usemtl Nowhere\nf 1 3 2\n"
+                                                "usemtl Right\nf 1 3 2\n"
+                                                "usemtl Nowhere\nf 1 4 3\n";
+    std::vector<std::string> warnings;
+    const std::vector<shadelab::ObjMaterial> materials =
+        shadelab::load_obj_materials(folder.path / "mixed.obj", warnings);
+    REQUIRE(materials.size() == 3);
+    CHECK(materials[0].name == shadelab::kFacesWithoutMaterial);
+    CHECK_FALSE(materials[0].given);
+    CHECK(materials[1].name == "Left");
+    CHECK(materials[2].name == "Right");
+    REQUIRE(warnings.size() == 1);  // once, though two usemtl lines name it
+    CHECK(warnings[0].find("usemtl Nowhere names no material") != std::string::npos);
+    const fs::path obj = folder.path / "mixed.obj";
+    CHECK(shadelab::load_obj(obj, shadelab::kFacesWithoutMaterial).triangle_count() == 4);
+    CHECK(shadelab::load_obj(obj, "Left").triangle_count() == 1);
+    CHECK(shadelab::load_obj(obj, "Right").triangle_count() == 1);
+    // In a view: an object with the view's colour and the chapter's defaults, beside the two.
+    const shadelab::View view = shadelab::parse_view(
+        R"({"objects": [{"mesh": "mixed.obj", "color": [0.1, 0.2, 0.3]}]})",
+        folder.path / "view.json", textured_schema());
+    REQUIRE(view.objects.size() == 3);
+    CHECK(view.objects[0].material == shadelab::kFacesWithoutMaterial);
+    CHECK(view.objects[0].color == glm::vec3(0.1F, 0.2F, 0.3F));
+    CHECK(view.objects[0].parameters.number("shininess") == 32.0F);
+    CHECK(view.objects[0].parameters.map_file("albedo_map") == nullptr);
+    // What view_to_json writes back picks those faces again.
+    const shadelab::View picked = shadelab::parse_view(
+        R"json({"objects": [{"mesh": "mixed.obj", "material": "(no material)"}]})json",
+        folder.path / "view.json", textured_schema());
+    REQUIRE(picked.objects.size() == 1);
+    CHECK(picked.objects[0].material == shadelab::kFacesWithoutMaterial);
+    // A file whose faces all use no material stays one object.
+    std::ofstream(folder.path / "bare.obj") << "mtllib quad.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                                               "f 1 2 3\n";
+    warnings.clear();
+    CHECK(shadelab::load_obj_materials(folder.path / "bare.obj", warnings).empty());
+  }
+
+  TEST_CASE("an .mtl's texture lines as tinyobjloader reads them") {
+    const auto statement =
+        shadelab::mtl_texture_statement("  map_Kd -s 2 2 1 -o 0 0 0 .\\my photo.png \r");
+    REQUIRE(statement.has_value());
+    CHECK(statement->keyword == "map_Kd");
+    CHECK(statement->read);
+    // LoadMtl trims blanks before the line's end, so the blank before \r stays in the name.
+    CHECK(statement->name == ".\\my photo.png ");
+    CHECK(statement->name_at == std::string("  map_Kd -s 2 2 1 -o 0 0 0 ").size());
+    CHECK(shadelab::mtl_texture_name(statement->name) == fs::path("./my photo.png"));
+    const auto unused = shadelab::mtl_texture_statement("map_Ka\tambient.png");
+    REQUIRE(unused.has_value());
+    CHECK_FALSE(unused->read);
+    CHECK(unused->name == "ambient.png");
+    CHECK(shadelab::mtl_texture_statement("map_Pr rough.png")->read);
+    CHECK(shadelab::mtl_texture_statement("bump -bm 0.5 b.png")->name == "b.png");
+    CHECK_FALSE(shadelab::mtl_texture_statement("Kd 1 1 1").has_value());
+    CHECK_FALSE(shadelab::mtl_texture_statement("map_Kdx a.png").has_value());
+    CHECK_FALSE(shadelab::mtl_texture_statement("newmtl map_Kd a.png").has_value());
+    CHECK(shadelab::mtl_texture_statement("map_Kd -clamp on")->name.empty());
+  }
 }
