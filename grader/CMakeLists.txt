@@ -1,7 +1,8 @@
 # The grader (./shadelab grade): renders each view with the solution and with a submission, in
 # child processes with limits, and compares them with the golden-test metric.
 add_executable(shadelab_grade grade_main.cpp grading.cpp reports.cpp sandbox.cpp staging.cpp
-                              batch.cpp feedback.cpp mistakes.cpp cleanup.cpp formulas.cpp)
+                              batch.cpp feedback.cpp mistakes.cpp cleanup.cpp formulas.cpp
+                              reference_cache.cpp)
 target_link_libraries(shadelab_grade PRIVATE shadelab_common shadelab_chapter_declaration
                                              shadelab_warnings)
 target_compile_definitions(shadelab_grade PRIVATE
@@ -35,7 +36,7 @@ set_tests_properties(exercises/mistake_catalogue exercises/mistake_catalogue_che
 # Tests of the grader (label grader; slow, since they compile submissions: not in the default
 # test preset, run by ./shadelab test grader and by CI).
 foreach(check solutions starters formulas failures empty isolation mutations batch gradescope
-              classroom halves09 course course_complete course_tests)
+              references classroom halves09 course course_complete course_tests)
   add_test(NAME grader/${check}
            COMMAND ${SHADELAB_GLAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/grader_tests.py
                    $<TARGET_FILE:shadelab_grade> ${check})

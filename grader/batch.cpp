@@ -400,7 +400,9 @@ int grade_batch(const Paths& paths, const fs::path& self, const BatchRequest& re
   const fs::path references = temporary.path() / "references";
   fs::create_directory(references);
   fs::permissions(references, fs::perms::owner_all);
-  render_references(paths, views, references, request.seconds_per_render, request.backend);
+  const ReferenceCounts made = prepare_references(
+      paths, views, references, request.reference_cache, request.seconds_per_render,
+      request.backend);
 
   // What every student is graded against: the grader, the options, the views, the solutions.
   Digest against;
@@ -551,6 +553,8 @@ int grade_batch(const Paths& paths, const fs::path& self, const BatchRequest& re
   std::cout << "graded " << graded << ", up to date " << skipped;
   if (broken > 0) std::cout << ", could not grade " << broken;
   std::cout << "; gradebook: " << book_file.string() << "\n";
+  std::cout << "references: " << made.rendered << " rendered, " << made.from_cache
+            << " from the cache\n";
   return broken > 0 ? shadelab::kExitFailure : shadelab::kExitSuccess;
 }
 

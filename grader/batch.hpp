@@ -18,6 +18,7 @@ struct BatchRequest {
   std::filesystem::path hidden_views;
   double seconds_per_render = 20.0;
   std::string backend;
+  std::filesystem::path reference_cache;  // see reference_cache.hpp; empty: none
   int jobs = 1;
 };
 

@@ -14,6 +14,7 @@
 #include "common/core/json.hpp"
 #include "common/core/subprocess.hpp"
 #include "grading.hpp"
+#include "reference_cache.hpp"
 #include "reports.hpp"
 #include "sandbox.hpp"
 #include "staging.hpp"
@@ -113,6 +114,17 @@ int main(int argc, char** argv) {
   app.option("--references", request.references,
              "Reference images already rendered (used by --batch for its students)")
       .hide();
+  fs::path reference_cache;
+  app.option("--reference-cache", reference_cache,
+             "Folder that keeps the solutions' images between runs (default: "
+             "$SHADELAB_REFERENCE_CACHE, else $XDG_CACHE_HOME or ~/.cache, /shadelab/references)");
+  bool no_reference_cache = false;
+  app.flag("--no-reference-cache", no_reference_cache,
+           "Render the solutions' images again in this run, keeping none");
+  bool bake_references = false;
+  app.flag("--bake-references", bake_references,
+           "Only fill the reference cache for the chapters and views named, then stop (a "
+           "Gradescope image's setup)");
   app.footer("Exit codes: 0 everything passes, 1 something fails, 2 usage or internal error.");
   if (const auto done = app.parse(argc, argv)) return *done;
   try {
@@ -127,6 +139,19 @@ int main(int argc, char** argv) {
     if (!request.hidden_views.empty()) request.hidden_views = fs::absolute(request.hidden_views);
     if (!request.references.empty()) request.references = fs::absolute(request.references);
     if (!batch.empty()) batch = fs::absolute(batch);
+    if (!no_reference_cache && !reference_cache.empty()) {
+      request.reference_cache = fs::absolute(reference_cache);
+    } else if (!no_reference_cache) {
+      // A cache not asked for on the command line that cannot be used (a read-only home, a
+      // folder of another user's) costs time, never the grade.
+      try {
+        request.reference_cache = grader::default_reference_cache();
+        if (!request.reference_cache.empty()) grader::ReferenceCache{request.reference_cache};
+      } catch (const std::exception& error) {
+        std::cerr << "shadelab grade: warning: " << error.what() << "; grading without it\n";
+        request.reference_cache.clear();
+      }
+    }
     const std::vector<std::string> known = grader::chapters_with_exercises(paths);
     std::vector<std::string> released;
     read_course(paths, request, released);
@@ -149,6 +174,23 @@ int main(int argc, char** argv) {
       std::cout << grader::list_visible(paths, request);
       return shadelab::kExitSuccess;
     }
+    if (bake_references) {
+      if (request.reference_cache.empty() || request.goldens) {
+        throw shadelab::UsageError(
+            "--bake-references fills the reference cache, and there is none here (" +
+            std::string(request.goldens ? "a course export grades against its goldens"
+                                        : "--no-reference-cache, or no $HOME") +
+            "): name one with --reference-cache DIR");
+      }
+      const grader::TemporaryFolder temporary("shadelab-bake", fs::perms::owner_all);
+      const grader::ReferenceCounts made = grader::prepare_references(
+          paths, grader::views_to_grade(paths, request.chapters, request.hidden_views),
+          temporary.path() / "references", request.reference_cache, request.seconds_per_render,
+          request.backend);
+      std::cout << "references: " << made.rendered << " rendered, " << made.from_cache
+                << " already in the cache " << request.reference_cache.string() << "\n";
+      return shadelab::kExitSuccess;
+    }
     if (!batch.empty()) {
       if (request.goldens) {
         throw shadelab::UsageError(
@@ -166,6 +208,7 @@ int main(int argc, char** argv) {
       classroom.seconds_per_render = request.seconds_per_render;
       classroom.jobs = jobs;
       classroom.backend = request.backend;
+      classroom.reference_cache = request.reference_cache;
       classroom.passthrough = request.chapters;
       classroom.passthrough.insert(
           classroom.passthrough.end(),

@@ -14,6 +14,10 @@
                                         only those)
     grader_tests.py GRADER batch        a class of two, in parallel, resumed on the second run
     grader_tests.py GRADER gradescope   run_autograder in an emulated /autograder folder
+    grader_tests.py GRADER references   the references' cache: a second grade renders none (the
+                                        JSON report's references counts), an edited view or
+                                        solution shader renders again, old trees pruned, the
+                                        cache private and anonymous, baked, raced by two graders
     grader_tests.py GRADER isolation    a broken exercise fails only its chapter: grading 05 never
                                         builds 09, and a failed run leaves no stale report
     grader_tests.py GRADER classroom    the GitHub Classroom workflow's commands, run locally in a
@@ -42,6 +46,7 @@ import json
 import os
 import re
 import shutil
+import stat
 import subprocess
 import sys
 import tempfile
@@ -447,6 +452,103 @@ def test_gradescope(grader, work):
                                     t["status"] == "passed" for t in views),
                       "each view is a test with name, status, output and visibility")
     return checks.done(run.stdout + run.stderr)
+
+
+def test_references(grader, work):
+    cache = work / "cache"
+    sub = solution_submission(work / "sub", ["04_ambient"])
+    hidden = work / "hidden"
+    (hidden / "04_ambient").mkdir(parents=True)
+    view = json.loads((CHAPTERS / "04_ambient/views/default.json").read_text())
+    (hidden / "04_ambient/secret_corner.json").write_text(json.dumps(view))
+    views = len(list((CHAPTERS / "04_ambient/views").glob("*.json"))) + 1
+    checks = Checks()
+    outputs = []
+
+    def run(name, *extra, into=cache):
+        code, report, output = grade(grader, "04", "--submission", sub, "--views", hidden,
+                                     "--reference-cache", into, *extra, out=work / name)
+        outputs.append(f"--- {name}\n{output[-3000:]}")
+        counts = report.get("references") if report else None
+        checks.expect(code == 0 and report["score"] == 1, f"{name}: 04 passes (exit {code})")
+        return counts
+
+    def trees(folder=cache):
+        return sorted(p.name for p in folder.iterdir())
+
+    first = run("first")
+    checks.expect(first == {"rendered": views, "from_cache": 0, "given": 0},
+                  f"the first grade renders all {views} references ({first})")
+    second = run("second")
+    checks.expect(second == {"rendered": 0, "from_cache": views, "given": 0},
+                  f"a second grade renders none, all {views} from the cache ({second})")
+    checks.expect(stat.S_IMODE(cache.stat().st_mode) == 0o700, "the cache is private (0700)")
+    names = [str(p.relative_to(cache)) for p in cache.rglob("*")]
+    checks.expect(not any(word in n for n in names for word in ("secret", "corner", "default")),
+                  f"no entry is named after a view ({names[:4]})")
+    tree = trees()
+    entries = [p for p in cache.rglob("image.pfm")]
+    checks.expect(len(tree) == 1 and len(entries) == views and
+                  all(p.with_suffix(".seconds").exists() for p in entries),
+                  f"one tree, an image and its time per view ({tree}, {len(entries)})")
+
+    # Five older trees (another solution's, say): storing keeps the newest four with this one.
+    for number in range(5):
+        old = cache / f"{number:016x}"
+        old.mkdir()
+        os.utime(old, (1e9 + number, 1e9 + number))
+    view["camera"]["position"][0] += 0.5
+    (hidden / "04_ambient/secret_corner.json").write_text(json.dumps(view))
+    edited = run("view_edited")
+    checks.expect(edited == {"rendered": 1, "from_cache": views - 1, "given": 0},
+                  f"an edited view renders itself alone ({edited})")
+    kept = trees()
+    checks.expect(len(kept) == 4 and tree[0] in kept and "0000000000000004" in kept and
+                  "0000000000000000" not in kept, f"the four newest trees are kept ({kept})")
+
+    # A solution shader edited (a comment appended, removed again at once): a new tree.
+    shader = CHAPTERS / "04_ambient/ambient.frag"
+    original = shader.read_bytes()
+    try:
+        shader.write_bytes(original + b"\n// grader_tests.py references: an edited solution\n")
+        changed = run("shader_edited")
+    finally:
+        shader.write_bytes(original)
+    checks.expect(changed == {"rendered": views, "from_cache": 0, "given": 0},
+                  f"an edited solution shader renders every reference again ({changed})")
+    back = run("shader_back")
+    checks.expect(back == {"rendered": 0, "from_cache": views, "given": 0},
+                  f"the solution as it was finds its tree again ({back})")
+    off = run("off", "--no-reference-cache")
+    checks.expect(off == {"rendered": views, "from_cache": 0, "given": 0},
+                  f"--no-reference-cache renders every reference ({off})")
+
+    # Baked ahead (a Gradescope image's setup), then graded with none rendered.
+    baked = work / "baked"
+    bake = subprocess.run([grader, "04", "--views", str(hidden), "--reference-cache", str(baked),
+                           "--bake-references"], capture_output=True, text=True, timeout=900)
+    checks.expect(bake.returncode == 0 and f"references: {views} rendered" in bake.stdout,
+                  f"--bake-references renders them ({bake.returncode}: {bake.stdout.strip()})")
+    after = run("after_bake", into=baked)
+    checks.expect(after is not None and after["rendered"] == 0, f"then none is rendered ({after})")
+
+    # Two graders racing on an empty cache: both finish, and every entry is whole.
+    raced = work / "raced"
+    both = [subprocess.Popen([grader, "04", "--submission", str(sub), "--views", str(hidden),
+                              "--reference-cache", str(raced), "--no-hints", "--format", "json",
+                              "--out", str(work / f"race{n}")],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+            for n in (1, 2)]
+    ends = [p.communicate(timeout=900) for p in both]
+    checks.expect(all(p.returncode == 0 for p in both),
+                  f"two graders at once both pass ({[p.returncode for p in both]}: "
+                  f"{[e[1][-300:] for e in ends]})")
+    images = list(raced.rglob("image.pfm"))
+    checks.expect(len(images) == views and not list(raced.glob(".incoming-*")) and
+                  all(p.with_suffix(".seconds").exists() for p in images),
+                  f"the raced cache holds {views} whole entries and no half-written one "
+                  f"({len(images)})")
+    return checks.done("\n".join(outputs))
 
 
 def test_isolation(grader, work):

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <iostream>
 #include <iterator>
 #include <map>
 #include <optional>
@@ -27,6 +28,7 @@
 #include "feedback.hpp"
 #include "formulas.hpp"
 #include "mistakes.hpp"
+#include "reference_cache.hpp"
 #include "sandbox.hpp"
 #include "staging.hpp"
 
@@ -415,9 +417,12 @@ class Grader {
     //    into this process's memory; the files stay where no student program can see them.
     fs::path references = request_.references;
     const bool render_here = references.empty() && !request_.goldens;
+    ReferenceCounts reference_counts;
+    reference_counts.given = static_cast<int>(views.size());
     if (render_here) {
       references = work_.path() / "reference";
-      render_references(paths_, views, references, request_.seconds_per_render, request_.backend);
+      reference_counts = prepare_references(paths_, views, references, request_.reference_cache,
+                                            request_.seconds_per_render, request_.backend);
     }
     std::vector<Case> cases;
     for (const View& view : views) {
@@ -525,6 +530,7 @@ class Grader {
     }
     if (!request_.students_chapters.empty()) add_dependency_notes(report);
     report.seconds = seconds_since(start);
+    report.references = reference_counts;
     return report;
   }
 
@@ -1821,6 +1827,111 @@ void render_references(const Paths& paths, const std::vector<View>& views, const
     std::ofstream(stem.string() + ".seconds") << seconds_since(start) << "\n";
   }
   fs::remove_all(scratch);
+}
+
+namespace {
+
+// What every view's reference depends on besides the view: the grader (its render options,
+// kSize among them), the solution programs, what they read as they run (the chapters' shaders
+// and files, the framework's shaders, the assets) and the backend. The chapters' views/ are left
+// out: each view is its own key (reference_view_key), so an edited view renders only itself.
+std::string reference_tree(const Paths& paths, const std::string& backend) {
+  Digest digest;
+  digest.add_file("/proc/self/exe");
+  digest.add(std::string("size ") + kSize + " backend " + backend);
+  for (const std::string& chapter : chapters_with_exercises(paths)) {
+    digest.add(chapter);
+    digest.add_file(paths.binary_dir / "bin" / chapter);
+  }
+  std::vector<fs::path> files;
+  std::error_code error;
+  const fs::path chapters = paths.source_dir / "chapters";
+  for (auto it = fs::recursive_directory_iterator(chapters, error);
+       !error && it != fs::recursive_directory_iterator(); it.increment(error)) {
+    if (it.depth() == 1 && it->path().filename() == "views") {
+      it.disable_recursion_pending();
+    } else if (it->is_regular_file(error)) {
+      files.push_back(it->path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  for (const fs::path& file : files) {
+    digest.add(fs::relative(file, chapters).string());
+    digest.add_file(file);
+  }
+  digest.add_tree(paths.source_dir / "common/shaders");
+  digest.add_tree(paths.source_dir / "assets");
+  return digest.hex();
+}
+
+// A view's own part of its reference's key: its text and the bytes of the meshes and textures
+// it names (wherever they are: a hidden view's folder is no part of the tree). Its file's name
+// is not: the cache never says which hidden view an entry is.
+std::string reference_view_key(const View& view) {
+  Digest digest;
+  digest.add_file(view.file);
+  const auto same = [](std::size_t, const fs::path& file) { return file; };
+  const RelocatedView relocated = relocate_view(view.file, same, same);
+  for (const fs::path& mesh : relocated.meshes) digest.add_file(mesh);
+  digest.add("textures");
+  for (const fs::path& texture : relocated.textures) digest.add_file(texture);
+  return digest.hex();
+}
+
+}  // namespace
+
+ReferenceCounts prepare_references(const Paths& paths, const std::vector<View>& views,
+                                   const fs::path& folder, const fs::path& cache,
+                                   double seconds_per_render, const std::string& backend) {
+  ReferenceCounts counts;
+  if (cache.empty()) {
+    render_references(paths, views, folder, seconds_per_render, backend);
+    counts.rendered = static_cast<int>(views.size());
+    return counts;
+  }
+  const ReferenceCache store(cache);
+  const std::string tree = reference_tree(paths, backend);
+  fs::create_directories(folder);
+  fs::permissions(folder, fs::perms::owner_all);
+  std::vector<View> missing;
+  std::vector<std::string> missing_keys;
+  for (const View& view : views) {
+    const std::string key = reference_view_key(view);
+    const fs::path stem = folder / view.chapter / view.file.stem();
+    if (const std::optional<fs::path> entry = store.find(tree, view.chapter, key)) {
+      // A tree pruned by another grader between find and copy is rendered after all.
+      std::error_code error;
+      fs::create_directories(stem.parent_path(), error);
+      bool copied = !error;
+      for (const char* extension : {".pfm", ".seconds"}) {
+        copied = copied && fs::copy_file(entry->string() + extension, stem.string() + extension,
+                                         fs::copy_options::overwrite_existing, error);
+      }
+      if (copied) {
+        ++counts.from_cache;
+        continue;
+      }
+    }
+    missing.push_back(view);
+    missing_keys.push_back(key);
+  }
+  store.touch(tree);
+  if (missing.empty()) return counts;
+  render_references(paths, missing, folder, seconds_per_render, backend);
+  counts.rendered = static_cast<int>(missing.size());
+  for (std::size_t i = 0; i < missing.size(); ++i) {
+    // A cache that cannot be written costs the next run time, never this run its grade.
+    try {
+      store.store(tree, missing[i].chapter, missing_keys[i],
+                  folder / missing[i].chapter / missing[i].file.stem());
+    } catch (const std::exception& error) {
+      std::cerr << "shadelab grade: warning: the reference of " << missing[i].chapter
+                << " was not kept in the cache " << cache.string() << ": " << error.what()
+                << "\n";
+      break;
+    }
+  }
+  return counts;
 }
 
 Report grade(const Paths& paths, const Request& request) {

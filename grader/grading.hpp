@@ -30,6 +30,8 @@ struct Request {
   // References rendered earlier (a batch renders them once for the class), as
   // NN_name/VIEW.pfm; empty: rendered here, before any student code runs.
   std::filesystem::path references;
+  // Where references are kept between runs (reference_cache.hpp); empty: rendered every run.
+  std::filesystem::path reference_cache;
   std::string backend;  // the chapters' --backend (osmesa, egl): empty, their default
   bool hints = true;    // compare failing views with the chapter's known mistakes
   // The goldens beside the views (VIEW.png) are the references: a course export has no
@@ -65,9 +67,17 @@ struct ChapterResult {
   [[nodiscard]] double score() const;  // 0..1, the share of cases passed
 };
 
+// Where a run's references came from: how a second run shows that it rendered none.
+struct ReferenceCounts {
+  int rendered = 0;    // by the solutions, in this run
+  int from_cache = 0;  // found in the reference cache
+  int given = 0;       // from --references (a batch's child) or the goldens (a course export)
+};
+
 struct Report {
   std::vector<ChapterResult> chapters;
   double seconds = 0.0;
+  ReferenceCounts references;
   [[nodiscard]] double points() const;  // one point per chapter, partial credit
   [[nodiscard]] bool all_passed() const;
 };
@@ -105,6 +115,14 @@ double read_reference_seconds(const std::filesystem::path& without_extension);
 void render_references(const Paths& paths, const std::vector<View>& views,
                        const std::filesystem::path& folder, double seconds_per_render,
                        const std::string& backend = {});
+
+// Fills `folder` (created private) as render_references() does, taking each view's reference
+// from `cache` (a folder, see reference_cache.hpp; empty: none) where it is there and storing
+// the ones it renders there; says how many came from where.
+ReferenceCounts prepare_references(const Paths& paths, const std::vector<View>& views,
+                                   const std::filesystem::path& folder,
+                                   const std::filesystem::path& cache, double seconds_per_render,
+                                   const std::string& backend = {});
 
 // Grades; throws shadelab::Error for internal failures (a missing solution build, say). A
 // submission's own failures (missing files, compile errors, crashes, time-outs, NaN) are failed

@@ -178,6 +178,12 @@ Json json_report(const Report& report, bool show_hidden) {
           {"max_score", report.chapters.size()},
           {"all_passed", report.all_passed()},
           {"seconds", report.seconds},
+          // Where the solutions' images came from (reference_cache.hpp): a second run of the
+          // same solution tree renders none.
+          {"references",
+           {{"rendered", report.references.rendered},
+            {"from_cache", report.references.from_cache},
+            {"given", report.references.given}}},
           {"chapters", chapters}};
 }
 
