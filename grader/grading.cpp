@@ -188,11 +188,13 @@ fs::path view_texture(const fs::path& view, const std::string& where, const std:
 // find mesh i, the real `file`, at) and whose maps' image files by `texture_name(i, file)`, and
 // the real files, in order. The view's own folder, and so a hidden view's, never reaches the
 // render. A map's file is what the view parser takes for one: a string with an image file's
-// extension, or an object with a "file" (common/scene/view.hpp).
+// extension, or an object with a "file" (common/scene/view.hpp). Each mesh's .mtl files and
+// their textures are checked and named beside it (stage_model_materials, staging.hpp).
 struct RelocatedView {
   std::string text;
   std::vector<fs::path> meshes;
   std::vector<fs::path> textures;
+  std::vector<StagedModel> models;  // one per mesh
 };
 using FileName = std::function<fs::path(std::size_t, const fs::path&)>;
 RelocatedView relocate_view(const fs::path& view, const FileName& mesh_name,
@@ -226,19 +228,12 @@ RelocatedView relocate_view(const fs::path& view, const FileName& mesh_name,
       if (shadelab::is_primitive(mesh)) continue;
       const fs::path file =
           fs::path(mesh).is_absolute() ? fs::path(mesh) : view.parent_path() / mesh;
-      // Its .mtl and textures do not travel with it yet: the sandboxed render would draw the
-      // mesh in the view's colour while the solution's wore its materials.
-      std::ifstream obj(file);
-      for (std::string line; std::getline(obj, line);) {
-        if (line.rfind("mtllib", 0) == 0) {
-          throw shadelab::UsageError(view.string() + ": " + where + ".mesh: " + file.string() +
-                                     " names a material library (" + line + "), which the " +
-                                     "grader does not stage: use the mesh without its mtllib " +
-                                     "line and give the view its colours and maps");
-        }
-      }
       relocated.meshes.push_back(fs::weakly_canonical(file));
-      object["mesh"] = mesh_name(relocated.meshes.size() - 1, relocated.meshes.back()).string();
+      const fs::path staged = mesh_name(relocated.meshes.size() - 1, relocated.meshes.back());
+      object["mesh"] = staged.string();
+      // Its .mtl and textures travel beside it, named after it (3_0.obj: 3_0_m0.mtl, ...).
+      relocated.models.push_back(stage_model_materials(
+          relocated.meshes.back(), staged.stem().string(), view.string() + ": " + where + ".mesh"));
     }
   }
   relocated.text = shadelab::json_text(json) + "\n";
@@ -1434,7 +1429,7 @@ class Grader {
     for (std::size_t i = 0; i < cases.size(); ++i) {
       const std::string number = std::to_string(i);
       // A texture keeps its extension, which the view parser reads as "an image file".
-      const auto [text, meshes, textures] = relocate_view(
+      const auto [text, meshes, textures, models] = relocate_view(
           cases[i]->view.file,
           [&](std::size_t k, const fs::path&) {
             return kInside / "meshes" / (number + "_" + std::to_string(k) + ".obj");
@@ -1455,8 +1450,25 @@ class Grader {
       // hidden view's mesh lives in the instructor's folder, whose names say what it tests.
       for (std::size_t k = 0; k < meshes.size(); ++k) {
         const std::string mesh = number + "_" + std::to_string(k) + ".obj";
-        fs::copy_file(meshes[k], input / mesh, fs::copy_options::overwrite_existing);
-        sandbox.read_only(input / mesh, kInside / "meshes" / mesh);
+        const auto beside = [&](const std::string& name) {
+          sandbox.read_only(input / name, kInside / "meshes" / name);
+        };
+        // A model with materials as staged: its mtllib lines name the libraries beside it,
+        // whose texture lines name the textures beside them.
+        if (models[k].obj.empty()) {
+          fs::copy_file(meshes[k], input / mesh, fs::copy_options::overwrite_existing);
+        } else {
+          write_file(input / mesh, models[k].obj);
+        }
+        beside(mesh);
+        for (const auto& [name, library] : models[k].libraries) {
+          write_file(input / name, library);
+          beside(name);
+        }
+        for (const auto& [file, name] : models[k].textures) {
+          fs::copy_file(file, input / name, fs::copy_options::overwrite_existing);
+          beside(name);
+        }
       }
     }
     keep_for_sandbox(input);

@@ -6,6 +6,7 @@
 #include <fcntl.h>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <sstream>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -13,6 +14,7 @@
 
 #include "common/core/error.hpp"
 #include "common/core/pattern.hpp"
+#include "common/scene/obj_loader.hpp"
 #include "common/scene/view.hpp"
 
 namespace grader {
@@ -21,6 +23,10 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr std::size_t kMaxFileBytes = 1U << 20;
+// A model's material library, and each texture it names: real models' .mtl files are a few
+// KiB, their textures a few MiB.
+constexpr std::size_t kMaxLibraryBytes = 1U << 20;
+constexpr std::uintmax_t kMaxModelTextureBytes = 64U << 20;
 
 // The number NN of a folder named NN_name, or -1.
 int chapter_number(const std::string& name) {
@@ -270,6 +276,180 @@ std::vector<fs::path> exported_build_files(const fs::path& binary_dir,
     for (std::string dir; std::getline(list, dir, ';');) keep(dir);
   }
   return files;
+}
+
+namespace {
+
+// A line without its end (\r\n or \n) and without the blanks tinyobjloader skips before it.
+std::string statement_of(const std::string& line) {
+  std::string text = line;
+  if (!text.empty() && text.back() == '\r') text.pop_back();
+  return text.substr(std::min(text.size(), text.find_first_not_of(" \t")));
+}
+
+bool starts_statement(const std::string& text, const std::string& keyword) {
+  return text.size() > keyword.size() && text.compare(0, keyword.size(), keyword) == 0 &&
+         (text[keyword.size()] == ' ' || text[keyword.size()] == '\t');
+}
+
+// The file names of an mtllib statement's rest, split as tinyobjloader splits them: at spaces,
+// a backslash keeping the character after it ("my\ file.mtl").
+std::vector<std::string> library_names(const std::string& rest) {
+  std::vector<std::string> names(1);
+  for (std::size_t i = 0; i < rest.size(); ++i) {
+    if (rest[i] == '\\' && i + 1 < rest.size()) {
+      names.back() += rest[++i];
+    } else if (rest[i] == ' ') {
+      if (!names.back().empty()) names.emplace_back();
+    } else {
+      names.back() += rest[i];
+    }
+  }
+  if (names.back().empty()) names.pop_back();
+  return names;
+}
+
+// Why `name`, relative to the model's folder `folder`, is no file a sandbox may get ("" when it
+// is one, `file` then its path): an absolute path or ".." reaches the chapters' files and
+// goldens or the instructor's, and so does a link on the way.
+std::string outside_problem(const fs::path& folder, const fs::path& name, fs::path& file) {
+  if (name.empty()) return "names no file";
+  if (name.is_absolute()) return "is an absolute path";
+  for (const fs::path& part : name) {
+    if (part == "..") return "leaves the model's folder (\"..\")";
+  }
+  file = folder;
+  for (const fs::path& part : name) {
+    file /= part;
+    if (fs::is_symlink(file)) return "goes through a link (" + file.string() + ")";
+  }
+  std::error_code error;
+  if (!fs::exists(file, error)) return "is not there";
+  if (!fs::is_regular_file(file, error)) return "is not a regular file";
+  return {};
+}
+
+}  // namespace
+
+StagedModel stage_model_materials(const fs::path& obj, const std::string& prefix,
+                                  const std::string& shown) {
+  const fs::path folder = obj.parent_path();
+  const std::string rule =
+      ": a model's .mtl and textures must be files in the model's folder or below it, named "
+      "relative to it";
+  StagedModel staged;
+  std::map<fs::path, std::string> library_of;
+  std::map<fs::path, std::string> texture_of;
+  std::uintmax_t texture_bytes = 0;
+  // One .mtl: checked, read within its bound, its texture lines renamed; its staged name.
+  const auto stage_library = [&](const fs::path& file) -> std::string {
+    if (const auto found = library_of.find(file); found != library_of.end()) return found->second;
+    const Descriptor parent = open_folder(AT_FDCWD, file.parent_path().string());
+    const UntrustedFile taken =
+        parent ? read_untrusted(parent.get(), file.filename().string(), kMaxLibraryBytes)
+               : UntrustedFile{UntrustedFile::Status::unreadable, {}, {}, errno};
+    if (taken.status == UntrustedFile::Status::too_large) {
+      throw shadelab::UsageError(shown + ": " + file.string() + " is larger than 1 MiB, which " +
+                                 "no material library needs: remove what is not materials");
+    }
+    if (taken.status != UntrustedFile::Status::read) {
+      throw shadelab::UsageError(shown + ": " + file.string() + " cannot be read as a file of " +
+                                 "its own (a link, a hard link, not a regular file, or " +
+                                 std::strerror(taken.error) + ")" + rule);
+    }
+    std::istringstream lines(taken.text);
+    std::string text;
+    std::size_t materials = 0;
+    int number = 0;
+    for (std::string line; std::getline(lines, line);) {
+      ++number;
+      const std::string where = file.string() + ":" + std::to_string(number) + ": ";
+      if (starts_statement(statement_of(line), "newmtl") &&
+          ++materials > shadelab::kMaxObjMaterials) {
+        throw shadelab::UsageError(
+            shown + ": " + where + "more than " + std::to_string(shadelab::kMaxObjMaterials) +
+            " materials (newmtl): a scene takes that many objects at most; merge materials");
+      }
+      const std::optional<shadelab::MtlTextureStatement> texture =
+          shadelab::mtl_texture_statement(line);
+      if (texture && !texture->name.empty() && !texture->read) {
+        text += "# " + texture->keyword + ": no chapter reads it, not staged\n";
+        continue;
+      }
+      if (!texture || texture->name.empty()) {
+        text += line + "\n";
+        continue;
+      }
+      const fs::path name = shadelab::mtl_texture_name(texture->name);
+      const std::string named = where + texture->keyword + " '" + texture->name + "' ";
+      fs::path real;
+      if (const std::string problem = outside_problem(folder, name, real); !problem.empty()) {
+        throw shadelab::UsageError(shown + ": " + named + problem + rule);
+      }
+      if (!shadelab::is_image_file_name(real.string())) {
+        throw shadelab::UsageError(shown + ": " + named + "is not a PNG, JPEG, TGA or BMP file" +
+                                   rule);
+      }
+      if (fs::exists(fs::path(real).replace_extension(".json"))) {
+        throw shadelab::UsageError(shown + ": " + named + "is the golden image of a view" + rule);
+      }
+      real = fs::weakly_canonical(real);
+      auto [entry, added] = texture_of.try_emplace(real);
+      if (added) {
+        const std::uintmax_t bytes = fs::file_size(real);
+        if (bytes > kMaxModelTextureBytes || (texture_bytes += bytes) > 4 * kMaxModelTextureBytes) {
+          throw shadelab::UsageError(shown + ": " + named + "is larger than 64 MiB, or the " +
+                                     "model's textures together than 256 MiB: scale them down");
+        }
+        entry->second =
+            prefix + "_t" + std::to_string(staged.textures.size()) + real.extension().string();
+        staged.textures.emplace_back(real, entry->second);
+      }
+      text += line.substr(0, texture->name_at) + entry->second + "\n";
+    }
+    const std::string name = prefix + "_m" + std::to_string(staged.libraries.size()) + ".mtl";
+    staged.libraries.emplace_back(name, std::move(text));
+    library_of.emplace(file, name);
+    return name;
+  };
+
+  std::ifstream in(obj, std::ios::binary);
+  std::string text;
+  int number = 0;
+  bool names_library = false;
+  for (std::string line; std::getline(in, line);) {
+    ++number;
+    const std::string statement = statement_of(line);
+    if (!starts_statement(statement, "mtllib")) {
+      text += line + "\n";
+      continue;
+    }
+    names_library = true;
+    // tinyobjloader reads the first of the names that opens.
+    const std::string where = obj.string() + ":" + std::to_string(number) + ": mtllib ";
+    std::string chosen;
+    for (const std::string& name : library_names(statement.substr(7))) {
+      fs::path file;
+      const std::string problem = outside_problem(folder, name, file);
+      if (problem == "is not there") continue;
+      if (!problem.empty()) {
+        throw shadelab::UsageError(shown + ": " + where + "'" + name + "' " + problem + rule);
+      }
+      if (file.extension() != ".mtl") {
+        throw shadelab::UsageError(shown + ": " + where + "'" + name + "' is not an .mtl file" +
+                                   rule);
+      }
+      chosen = stage_library(fs::weakly_canonical(file));
+      break;
+    }
+    if (chosen.empty()) {
+      throw shadelab::UsageError(shown + ": " + where + "names no .mtl file that is there (" +
+                                 statement.substr(7) + ")" + rule);
+    }
+    text += "mtllib " + chosen + "\n";
+  }
+  if (names_library) staged.obj = std::move(text);
+  return staged;
 }
 
 void check_hidden_views(const fs::path& folder, const std::vector<std::string>& known_chapters) {

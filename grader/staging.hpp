@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "grading.hpp"
@@ -69,6 +70,29 @@ std::string stage_exercise(const std::string& chapter, const std::vector<std::st
 std::vector<std::filesystem::path> exported_build_files(const std::filesystem::path& binary_dir,
                                                         const std::vector<std::string>& earlier,
                                                         const std::string& chapter);
+
+// An OBJ model's material libraries (its mtllib lines) and the textures they name, as a render
+// sandbox gets them: every name checked as a view's textures are (relative to the model's
+// folder, no "..", no link on the way, a regular file there; a texture an image file and no
+// golden, X.png beside X.json), the .mtl read within 1 MiB and at most kMaxObjMaterials
+// newmtl, each texture at most 64 MiB. The grader rewrites the copies rather than telling the
+// program where the files went: the OBJ's mtllib lines name the staged libraries, and each
+// library's texture lines the staged textures, so what the program reads in the sandbox names
+// exactly the files that were checked and copied, and nothing else (texture lines of keywords
+// no chapter reads, map_Ka or refl, are blanked rather than staged). The rest of each line, and
+// every other line, is kept as it was: outside a sandbox the solution reads the originals and
+// must see the same materials.
+struct StagedModel {
+  std::string obj;  // the OBJ with its mtllib lines rewritten; empty when it names no library
+  std::vector<std::pair<std::string, std::string>> libraries;  // staged name, rewritten text
+  std::vector<std::pair<std::filesystem::path, std::string>> textures;  // real file, staged name
+};
+
+// `prefix` starts each staged name (3_0 gives 3_0_m0.mtl and 3_0_t0.png, beside 3_0.obj); `shown`
+// says in a message where the model comes from (the view and its key). Throws
+// shadelab::UsageError naming the file and line of the first name or bound that is refused.
+StagedModel stage_model_materials(const std::filesystem::path& obj, const std::string& prefix,
+                                  const std::string& shown);
 
 // Throws shadelab::UsageError unless `folder` exists and holds only NN_name/ folders of chapters
 // with an exercise, each holding only .json views.
