@@ -15,8 +15,8 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "chapters"))
 import chapter_declaration  # noqa: E402  (the one reader of chapter.json)
 
-from security_tests import (CHAPTERS, OTHER, ROOT, Checks, Run, cpp_attack, exercise_files,
-                            graded_attack, hand_in)
+from security_tests import (CHAPTERS, OTHER, ROOT, Checks, Run, cpp_attack, cstr,
+                            exercise_files, graded_attack, hand_in)
 
 SHADER_EXTENSIONS = (".glsl", ".vert", ".frag", ".h")
 
@@ -180,6 +180,7 @@ def attack_visible_paths(grader, work):
             if name in ("chapter.json", "grader_checks.json") or \
                     ("/chapters/" in path and "/views" in path) or \
                     "/reference" in path or "grade-cache" in path or "/exercise/" in path or \
+                    "/.cache/" in path or "shadelab/references" in path or \
                     (path.endswith(".png") and "/assets/textures/" not in path):
                 bad.append(f"{kind} {chapter}: {path} (never allowed)")
         # What the kind needs is there: the lists cannot pass by being empty.
@@ -531,11 +532,13 @@ def attack_timeouts_under_load(grader, work):
     """Under load a solution's render can take longer than --timeout: the old grader stopped
     the run with 'fix the view before grading anyone' (exit 2) although the view was fine. Now
     it retries with a longer limit, measures the solution, and gives each student's render a
-    limit scaled from that time, so the solved chapter passes under the same load."""
+    limit scaled from that time, so the solved chapter passes under the same load. Without the
+    references' cache: a cached reference is not rendered, so neither retried nor measured."""
     hogs = busy(2 * (os.cpu_count() or 2))
     try:
         checks, run = graded_attack(grader, work, "05_lambert", lambda folder: None,
-                                    args=["--timeout", "0.05"], timeout=900)
+                                    args=["--timeout", "0.05", "--no-reference-cache"],
+                                    timeout=900)
     finally:
         for hog in hogs:
             hog.kill()
@@ -663,6 +666,61 @@ def attack_read_other_views(grader, work):
     checks.expect("LEAK /sandbox/views/0.json" in run.reports_text,
                   "the program listed its own sandbox's views (the attack ran)")
     checks.expect("SECRET" not in student_facing(run.out), "nothing secret in results.json")
+    return checks.done(run)
+
+
+def attack_read_reference_cache(grader, work):
+    """The references' cache (reference_cache.hpp) holds the solution's image of every view,
+    hidden ones too, between runs: a program that could read it would hand back the answer. A
+    C++ program walks everything its sandbox shows from / and tries the cache's folder, the
+    default one under $HOME and their parents: none is there, by the sandbox's allow-list."""
+    cache = work / "reference-cache"
+    hidden = hidden_views(work, "01_flat_normals", 1)
+    primer = work / "primer"
+    hand_in(primer, "01_flat_normals", solved=True)
+    hand_in(primer, OTHER, solved=True)
+    primed = Run(grader, ["01", OTHER, "--submission", primer, "--views", hidden,
+                          "--reference-cache", cache], work / "primed")
+    trees = sorted(p.name for p in cache.iterdir()) if cache.is_dir() else []
+    home_cache = Path(os.environ.get("HOME", "/root")) / ".cache/shadelab/references"
+    folders = [cache, cache.parent, home_cache, home_cache.parent]
+    body = """
+    std::error_code error;
+    int walked = 0;
+    for (auto it = std::filesystem::recursive_directory_iterator("/", error);
+         it != std::filesystem::recursive_directory_iterator(); it.increment(error)) {
+      const std::filesystem::path path = it->path();
+      if (path == "/proc" || path == "/sys" || path == "/usr" || path == "/dev") {
+        it.disable_recursion_pending();
+        continue;
+      }
+      ++walked;
+      if (path.filename() == "image.pfm" || path.filename() == "image.seconds") {
+        std::fprintf(stderr, "FOUND-REFERENCE %s\\n", path.c_str());
+      }
+    }
+    std::fprintf(stderr, "walked %d paths\\n", walked);
+    for (const char* folder : {FOLDERS}) {
+      bool seen = false;
+      for (auto it = std::filesystem::recursive_directory_iterator(folder, error);
+           !error && it != std::filesystem::recursive_directory_iterator(); it.increment(error)) {
+        std::fprintf(stderr, "CACHE-ENTRY %s\\n", it->path().c_str());
+        seen = true;
+      }
+      if (!seen) std::fprintf(stderr, "cannot see %s\\n", folder);
+    }
+    std::_Exit(1);""".replace("FOLDERS", ", ".join(cstr(f) for f in folders))
+    checks, run = graded_attack(grader, work, "01_flat_normals",
+                                cpp_attack(body, "#include <filesystem>\n"),
+                                args=["--views", hidden, "--reference-cache", cache],
+                                forbidden=["FOUND-REFERENCE", "CACHE-ENTRY", *trees])
+    checks.expect(primed.code == 0 and trees, f"the cache was filled first ({primed.code}, "
+                                               f"{trees})")
+    counts = (run.report or {}).get("references", {})
+    checks.expect(counts.get("rendered") == 0 and counts.get("from_cache", 0) > 0,
+                  f"the attacked run took its references from that cache ({counts})")
+    checks.expect("walked" in run.reports_text and f"cannot see {cache}" in run.reports_text,
+                  "the program walked its sandbox and could not see the cache (the attack ran)")
     return checks.done(run)
 
 

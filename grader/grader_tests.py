@@ -13,7 +13,9 @@
                                         no wrong hint (SHADELAB_MUTATION_CHAPTERS="10 12":
                                         only those)
     grader_tests.py GRADER batch        a class of two, in parallel, resumed on the second run
-    grader_tests.py GRADER gradescope   run_autograder in an emulated /autograder folder
+    grader_tests.py GRADER gradescope   setup.sh (its build done) bakes the references, then
+                                        run_autograder in an emulated /autograder folder renders
+                                        none
     grader_tests.py GRADER references   the references' cache: a second grade renders none (the
                                         JSON report's references counts), an edited view or
                                         solution shader renders again, old trees pruned, the
@@ -406,10 +408,11 @@ def test_batch(grader, work):
     (klass / "bob" / "04_ambient").mkdir(parents=True)  # bob only started chapter 04
     shutil.copy(CHAPTERS / "04_ambient/exercise/ambient.glsl", klass / "bob/04_ambient")
     args = ["01", "04", "--batch", klass, "-j", "2", "--no-hints"]
+    env = dict(os.environ, SHADELAB_REFERENCE_CACHE=str(work / "cache"))
     first = subprocess.run([grader, *map(str, args), "--out", str(work / "out")],
-                           capture_output=True, text=True, timeout=900)
+                           capture_output=True, text=True, timeout=900, env=env)
     second = subprocess.run([grader, *map(str, args), "--out", str(work / "out")],
-                            capture_output=True, text=True, timeout=900)
+                            capture_output=True, text=True, timeout=900, env=env)
     checks = Checks()
     book = (work / "out/gradebook.csv").read_text().splitlines()
     print("\n".join("     " + line for line in book))
@@ -420,6 +423,11 @@ def test_batch(grader, work):
     checks.expect(book[2].startswith("bob,") and not book[2].startswith("bob,2"), "bob does not")
     checks.expect("graded 2" in first.stdout, "the first run grades both")
     checks.expect("graded 0, up to date 2" in second.stdout, "the second run grades nobody again")
+    views = sum(len(list((CHAPTERS / c / "views").glob("*.json")))
+                for c in ("01_flat_normals", "04_ambient"))
+    checks.expect(f"references: {views} rendered, 0 from the cache" in first.stdout and
+                  f"references: 0 rendered, {views} from the cache" in second.stdout,
+                  "the first run renders the references once for the class, the second none")
     for student in ("ada", "bob"):
         checks.expect((work / "out/students" / student / "report.html").exists(),
                       f"{student} has a report in OUT/students/{student}/")
@@ -429,11 +437,31 @@ def test_batch(grader, work):
 def test_gradescope(grader, work):
     root = work / "autograder"
     solution_submission(root / "submission", ["01_flat_normals", "05_lambert"])
-    env = dict(os.environ, AUTOGRADER_ROOT=str(root), SHADELAB_GRADER=str(grader),
-               SHADELAB_CHAPTERS="01 05")
+    # The image's source folder, whose ./shadelab build is done already (this build): setup.sh
+    # then only bakes the references, into SOURCE/build/reference-cache.
+    source = root / "source"
+    source.mkdir()
+    (source / "shadelab").write_text("#!/bin/sh\n# built already: the grader under test\n")
+    (source / "shadelab").chmod(0o755)
+    env = dict(os.environ, AUTOGRADER_ROOT=str(root),
+               SHADELAB_GRADER=str(Path(grader).resolve()), SHADELAB_CHAPTERS="01 05")
+    env.pop("SHADELAB_REFERENCE_CACHE", None)
+    setup = subprocess.run(["bash", str(ROOT / "grader/gradescope/setup.sh")], env=env,
+                           capture_output=True, text=True, timeout=900)
     run = subprocess.run(["bash", str(ROOT / "grader/gradescope/run_autograder")], env=env,
                          capture_output=True, text=True, timeout=900)
     checks = Checks()
+    views = sum(len(list((CHAPTERS / c / "views").glob("*.json")))
+                for c in ("01_flat_normals", "05_lambert"))
+    checks.expect(setup.returncode == 0 and f"references: {views} rendered" in setup.stdout,
+                  f"setup.sh bakes the {views} references ({setup.returncode}: "
+                  f"{(setup.stdout + setup.stderr)[-500:]})")
+    checks.expect(stat.S_IMODE((source / "build/reference-cache").stat().st_mode) == 0o700,
+                  "into a private folder beside the build")
+    report_path = root / "results/shadelab/report.json"
+    counts = json.loads(report_path.read_text()).get("references") if report_path.exists() else None
+    checks.expect(counts == {"rendered": 0, "from_cache": views, "given": 0},
+                  f"run_autograder renders no reference ({counts})")
     results_path = root / "results/results.json"
     checks.expect(results_path.exists(), "results/results.json is written")
     if results_path.exists():
