@@ -1887,6 +1887,13 @@ std::string reference_view_key(const View& view) {
   for (const fs::path& mesh : relocated.meshes) digest.add_file(mesh);
   digest.add("textures");
   for (const fs::path& texture : relocated.textures) digest.add_file(texture);
+  // A model's .mtl files (as staged, which keeps every line the solution reads) and their
+  // textures: an edited material is a new reference.
+  digest.add("materials");
+  for (const StagedModel& model : relocated.models) {
+    for (const auto& [name, library] : model.libraries) digest.add(library);
+    for (const auto& [texture, name] : model.textures) digest.add_file(texture);
+  }
   return digest.hex();
 }
 
