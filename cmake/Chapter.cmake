@@ -109,9 +109,17 @@ function(shadelab_add_chapter)
 
   set_property(GLOBAL APPEND PROPERTY SHADELAB_CHAPTERS ${name})
   set_property(GLOBAL PROPERTY SHADELAB_CHAPTER_USES_${name} ${ARG_USES})
+  # A probe's own unit (its cases) is compiled once, into NN_name_STEM_objects, and linked by
+  # the solution's probe, the exercise's and the grader's build of a submission's (exported,
+  # as the given objects are): only the lesson objects beside it differ.
   foreach(probe IN LISTS ARG_PROBES)
     get_filename_component(stem ${probe} NAME_WE)
-    shadelab_probe_executable(${name}_${stem} ${CMAKE_CURRENT_SOURCE_DIR}/${probe} ${uses})
+    add_library(${name}_${stem}_objects OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/${probe})
+    target_include_directories(${name}_${stem}_objects PRIVATE ${SHADELAB_CHAPTERS_DIR})
+    target_link_libraries(${name}_${stem}_objects PRIVATE ${uses} shadelab_warnings)
+    list(APPEND exported ${name}_${stem}_objects)
+    shadelab_probe_executable(${name}_${stem} ${CMAKE_CURRENT_SOURCE_DIR}/${probe}
+                              $<TARGET_OBJECTS:${name}_${stem}_objects> ${uses})
   endforeach()
 
   if(ARG_EXERCISE)

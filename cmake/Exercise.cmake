@@ -42,10 +42,12 @@ endfunction()
 
 # shadelab_probe_executable(TARGET probe.cpp SOURCES_OR_LIBRARIES...): a chapter's probe (see
 # Chapter.cmake), in the build's probes/ folder, apart from the chapter programs in bin/.
+# The probe's own unit comes compiled among them (Chapter.cmake's NN_name_STEM_objects); `probe`
+# names its source, whose chapter's parent folder is the include path.
 function(shadelab_probe_executable target probe)
   get_filename_component(chapter_dir ${probe} DIRECTORY)
   get_filename_component(chapters_dir ${chapter_dir} DIRECTORY)
-  set(sources ${probe})
+  set(sources)
   set(libraries)
   foreach(item IN LISTS ARGN)
     if(item MATCHES "[.]cpp$" OR item MATCHES "^[$]<TARGET_OBJECTS:")
@@ -119,7 +121,8 @@ function(shadelab_add_exercise)
   endif()
   foreach(probe IN LISTS ARG_PROBES)
     get_filename_component(stem ${probe} NAME_WE)
-    shadelab_probe_executable(${ARG_NAME}_exercise_${stem} ${probe} ${lesson_objects} ${objects}
-                              ${uses})
+    shadelab_probe_executable(${ARG_NAME}_exercise_${stem} ${probe}
+                              $<TARGET_OBJECTS:${ARG_NAME}_${stem}_objects> ${lesson_objects}
+                              ${objects} ${uses})
   endforeach()
 endfunction()

@@ -20,7 +20,7 @@ add_library(shadelab_common STATIC
   gpu/draw_objects.cpp gpu/parameter_uniforms.cpp gpu/texture.cpp
   app/chapter_description.cpp app/command_line.cpp app/control_panel.cpp
   app/solution_compare.cpp app/app.cpp
-  app/lesson_registry.cpp app/pipeline.cpp
+  app/lesson_registry.cpp app/pipeline.cpp app/formula_probe.cpp
   ${IMGUI_OPENGL3_BACKEND})
 target_include_directories(shadelab_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(shadelab_common SYSTEM PRIVATE ${IMGUI_INCLUDE_DIR}/backends)
