@@ -4,21 +4,30 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
+#include <cstdlib>
 #include <deque>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <mutex>
 #include <optional>
+#include <thread>
 #include <vector>
 
 #include "common/app/chapter_description.hpp"
 #include "common/app/command_line.hpp"
 #include "common/app/control_panel.hpp"
 #include "common/app/lesson.hpp"
+#include "common/app/lesson_registry.hpp"
 #include "common/app/pipeline.hpp"
 #include "common/app/solution_compare.hpp"
 #include "common/scene/scene.hpp"
@@ -55,6 +64,182 @@ void render_offscreen(Pipeline& pipeline, View view, const Settings& settings,
   const RenderTarget target(settings.width, settings.height);
   pipeline.render(target);
   write_image(target.read(), output);
+}
+
+// Called inside a catch block: says what went wrong as run_lesson always has (a usage error as
+// "NN: ...", a run-time error as "NN: error: ..."), on stderr, and returns the exit code.
+int report_failure(const ChapterInfo& chapter) {
+  try {
+    throw;
+  } catch (const UsageError& error) {
+    std::cerr << chapter.name << ": " << error.what() << "\n";
+    return kExitUsage;
+  } catch (const Error& error) {
+    std::cerr << chapter.name << ": error: " << error.what() << "\n";
+    return kExitFailure;
+  } catch (const std::exception& error) {
+    std::cerr << chapter.name << ": internal error: " << error.what() << "\n";
+    return kExitFailure;
+  }
+}
+
+constexpr int kExitTimedOut = 124;  // timeout(1)'s code, which the grader reads as a time-out
+
+// Ends the process when a view of a --render-views list runs past its time. A view that hangs
+// (a shader that loops for ever, a driver that never returns) cannot give control back, so the
+// limit has to be kept from another thread; the process ends with timeout(1)'s code, and a
+// caller that wants the remaining views starts the program again after that one.
+class Watchdog {
+ public:
+  Watchdog() : thread_([this] { watch(); }) {}
+  Watchdog(const Watchdog&) = delete;
+  Watchdog& operator=(const Watchdog&) = delete;
+  ~Watchdog() {
+    {
+      const std::lock_guard lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+  }
+  // From now on the view has `seconds`; `message` is what stderr gets when it overruns.
+  void arm(double seconds, std::string message) {
+    {
+      const std::lock_guard lock(mutex_);
+      armed_ = true;
+      deadline_ = std::chrono::steady_clock::now() +
+                  std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                      std::chrono::duration<double>(seconds));
+      message_ = std::move(message);
+    }
+    wake_.notify_all();
+  }
+  void disarm() {
+    const std::lock_guard lock(mutex_);
+    armed_ = false;
+  }
+
+ private:
+  void watch() {
+    std::unique_lock lock(mutex_);
+    while (!stop_) {
+      if (!armed_) {
+        wake_.wait(lock);
+      } else if (std::chrono::steady_clock::now() < deadline_) {
+        wake_.wait_until(lock, deadline_);
+      } else {
+        // write(2), not std::cerr: the main thread may be inside a stream when this fires.
+        [[maybe_unused]] const ssize_t written = ::write(2, message_.data(), message_.size());
+        std::_Exit(kExitTimedOut);
+      }
+    }
+  }
+
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool stop_ = false;
+  bool armed_ = false;
+  std::chrono::steady_clock::time_point deadline_;
+  std::string message_;
+  std::thread thread_;  // last: it starts once the members it reads exist
+};
+
+// Points stdout and stderr (the file descriptors, so the GL driver's messages follow) at a view's
+// log, and back at what they were when it goes out of scope.
+class Redirect {
+ public:
+  explicit Redirect(const fs::path& log) {
+    if (log.empty()) return;
+    std::cout.flush();
+    const int file = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (file < 0) throw Error("cannot write the log " + log.string() + ": check the folder");
+    saved_out_ = ::dup(1);
+    saved_err_ = ::dup(2);
+    ::dup2(file, 1);
+    ::dup2(file, 2);
+    ::close(file);
+  }
+  Redirect(const Redirect&) = delete;
+  Redirect& operator=(const Redirect&) = delete;
+  ~Redirect() {
+    if (saved_out_ < 0) return;
+    std::cout.flush();
+    ::dup2(saved_out_, 1);
+    ::dup2(saved_err_, 2);
+    ::close(saved_out_);
+    ::close(saved_err_);
+  }
+
+ private:
+  int saved_out_ = -1;
+  int saved_err_ = -1;
+};
+
+// --render-views: every view of the list in one context. Each view gets a pipeline and a lesson
+// of its own, as a run of its own would (a lesson's setup() is written to run once: 02's appends
+// its meshes), and the shader library passes from one to the next, so a program that several
+// views use is compiled once. Each view fails alone, with the message and exit code a run of its
+// own would have given (--view V --render OUT), in its log and status file. Returns 0 when every
+// view rendered.
+int render_view_list(std::unique_ptr<Pipeline> first, const Settings& settings) {
+  const ChapterInfo chapter = first->chapter();
+  const std::vector<ViewJob> jobs = read_view_list(settings.render_views);
+  const fs::path shaders = shader_override(settings, chapter);
+  const bool limited = std::any_of(jobs.begin(), jobs.end(),
+                                   [](const ViewJob& job) { return job.seconds > 0.0; });
+  std::optional<Watchdog> watchdog;
+  if (limited) watchdog.emplace();
+  std::unique_ptr<OffscreenContext> context;
+  std::unique_ptr<Pipeline> last;  // the view before, whose shader library the next one takes
+  int failed = 0;
+  for (const ViewJob& job : jobs) {
+    // The first view's time includes making the context, as a run of its own would.
+    const auto started = std::chrono::steady_clock::now();
+    if (watchdog) {
+      if (job.seconds > 0.0) {
+        watchdog->arm(job.seconds, std::string(chapter.name) + ": the view " + job.view.string() +
+                                       " took longer than its " + std::to_string(job.seconds) +
+                                       " s; stopped\n");
+      } else {
+        watchdog->disarm();
+      }
+    }
+    int code = kExitSuccess;
+    {
+      const Redirect redirect(job.log);
+      try {
+        if (!context) context = make_offscreen_context(settings.backend);
+        std::unique_ptr<Pipeline> pipeline =
+            first ? std::move(first)
+                  : std::make_unique<Pipeline>(make_registered_lesson(chapter.name), chapter);
+        if (last) last->pass_shaders_to(*pipeline);
+        last = std::move(pipeline);
+        last->setup(load_view(job.view, last->schema()), shaders);
+        const RenderTarget target(settings.width, settings.height);
+        last->render(target);
+        write_image(target.read(), job.output);
+      } catch (const std::exception&) {
+        code = report_failure(chapter);
+      }
+    }
+    if (watchdog) watchdog->disarm();
+    const auto milliseconds = std::chrono::duration_cast<std::chrono::milliseconds>(
+                                  std::chrono::steady_clock::now() - started)
+                                  .count();
+    if (!job.status.empty()) {
+      std::ofstream(job.status) << code << " " << milliseconds << "\n";
+    }
+    std::cout << job.view.string() << ": "
+              << (code == kExitSuccess ? "rendered " + job.output.string()
+                                       : "failed (exit code " + std::to_string(code) + ")")
+              << " in " << milliseconds << " ms\n";
+    if (code != kExitSuccess) ++failed;
+  }
+  if (failed > 0) {
+    std::cerr << chapter.name << ": " << failed << " of " << jobs.size()
+              << " views failed; their messages are above or in their logs\n";
+  }
+  return failed > 0 ? kExitFailure : kExitSuccess;
 }
 
 std::string option_text(const OptionValue& value) {
@@ -220,6 +405,9 @@ int run(std::unique_ptr<Lesson> lesson, const ChapterInfo& chapter, int argc, ch
   if (!parsed) return kExitSuccess;
   const Settings& settings = *parsed;
 
+  if (!settings.render_views.empty()) {
+    return render_view_list(std::make_unique<Pipeline>(std::move(lesson), chapter), settings);
+  }
   Pipeline pipeline(std::move(lesson), chapter);
   if (settings.describe) {
     std::cout << describe_chapter({chapter.name, chapter.directory, pipeline.schema()}) << "\n";
@@ -255,15 +443,8 @@ int run(std::unique_ptr<Lesson> lesson, const ChapterInfo& chapter, int argc, ch
 int run_lesson(std::unique_ptr<Lesson> lesson, const ChapterInfo& chapter, int argc, char** argv) {
   try {
     return run(std::move(lesson), chapter, argc, argv);
-  } catch (const UsageError& error) {
-    std::cerr << chapter.name << ": " << error.what() << "\n";
-    return kExitUsage;
-  } catch (const Error& error) {
-    std::cerr << chapter.name << ": error: " << error.what() << "\n";
-    return kExitFailure;
-  } catch (const std::exception& error) {
-    std::cerr << chapter.name << ": internal error: " << error.what() << "\n";
-    return kExitFailure;
+  } catch (const std::exception&) {
+    return report_failure(chapter);
   }
 }
 

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "common/platform/context.hpp"
 
@@ -24,7 +25,22 @@ struct Settings {
   Backend backend = Backend::automatic;
   bool describe = false;  // --describe: print the chapter's description as JSON and exit
   std::filesystem::path mesh;  // --mesh FILE.obj: the view's objects replaced by this model
+  std::filesystem::path render_views;  // --render-views LIST.json: many views, one context
 };
+
+// One entry of a --render-views list: a view, where its image goes and, for a program that
+// drives the chapter (the grader), where its messages and its outcome go and how long it may take.
+struct ViewJob {
+  std::filesystem::path view;
+  std::filesystem::path output;  // .png or .pfm; default: the view's name, .png, here
+  std::filesystem::path log;     // the view's stdout and stderr; empty: the program's own
+  std::filesystem::path status;  // "EXIT_CODE MILLISECONDS" when the view is done; empty: none
+  double seconds = 0.0;          // the view's time limit; 0: none
+};
+
+// Reads a --render-views list: a JSON array whose entries are a view file's name or an object
+// {"view", "output", "log", "status", "seconds"}. Throws UsageError naming the file and the entry.
+std::vector<ViewJob> read_view_list(const std::filesystem::path& file);
 
 // Parses argv. Returns std::nullopt after printing --help; throws UsageError for bad arguments.
 std::optional<Settings> parse_command_line(int argc, char** argv, const std::string& name,

@@ -70,12 +70,20 @@ void Pipeline::setup(View view, const std::filesystem::path& shader_dir) {
   for (const std::string& warning : scene_.view.warnings) {
     std::cerr << chapter_.name << ": warning: " << warning << "\n";
   }
-  shaders_ =
-      std::make_unique<ShaderLibrary>(chapter_.directory, chapter_.chapters_directory, shader_dir);
-  // The fields the chapter's light parameters add to a GLSL light struct: a struct that takes
-  // them names LIGHT_PARAMETERS among its members.
-  shaders_->define("LIGHT_PARAMETERS " + glsl_fields(schema_.light));
+  if (!shaders_ || shader_dir != shader_dir_) {
+    shaders_ = std::make_unique<ShaderLibrary>(chapter_.directory, chapter_.chapters_directory,
+                                               shader_dir);
+    shader_dir_ = shader_dir;
+    // The fields the chapter's light parameters add to a GLSL light struct: a struct that takes
+    // them names LIGHT_PARAMETERS among its members.
+    shaders_->define("LIGHT_PARAMETERS " + glsl_fields(schema_.light));
+  }
   lesson_->setup(*shaders_, scene_);
+}
+
+void Pipeline::pass_shaders_to(Pipeline& next) {
+  next.shaders_ = std::move(shaders_);
+  next.shader_dir_ = shader_dir_;
 }
 
 void Pipeline::render(const RenderTarget& target) const {

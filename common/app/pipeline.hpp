@@ -27,7 +27,14 @@ class Pipeline {
   [[nodiscard]] const ChapterInfo& chapter() const { return chapter_; }
   // Loads the scene (meshes, model matrices) and calls the lesson's setup() with a current
   // context. `shader_dir`, when not empty, replaces the chapter's shader files (an exercise's).
+  // The shader library, and so every program it compiled, is kept from the last setup() with
+  // the same `shader_dir` (a model dropped onto the window), or from pass_shaders_to().
   void setup(View view, const std::filesystem::path& shader_dir = {});
+  // Hands the shader library and every program it compiled to `next`, a pipeline of the same
+  // chapter in the same context, for its setup() with the same folder: the views of one
+  // --render-views run each get a new lesson (a lesson expects one setup()) and compile each
+  // program once.
+  void pass_shaders_to(Pipeline& next);
   // One frame from the view's camera, or from `camera` (the window's orbit).
   void render(const RenderTarget& target) const;
   void render(const RenderTarget& target, const Camera& camera) const;
@@ -46,6 +53,7 @@ class Pipeline {
   Scene scene_;
   mutable std::string frame_note_;  // set by render(), which is otherwise const
   std::unique_ptr<ShaderLibrary> shaders_;
+  std::filesystem::path shader_dir_;  // the folder shaders_ was made with
 };
 
 }  // namespace shadelab
