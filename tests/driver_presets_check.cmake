@@ -4,7 +4,10 @@
 #   cmake -DROOT=source_dir -P driver_presets_check.cmake
 cmake_minimum_required(VERSION 3.20)
 foreach(preset grader extension)
-  execute_process(COMMAND ${ROOT}/shadelab test ${preset} -N WORKING_DIRECTORY ${ROOT}
+  # Without building: the check is which preset the driver hands ctest, and a build from inside
+  # the suite would race the suite's own (45 s of the default suite when sources had changed).
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env SHADELAB_DRIVER_NO_BUILD=1
+                          ${ROOT}/shadelab test ${preset} -N WORKING_DIRECTORY ${ROOT}
                   OUTPUT_VARIABLE driver RESULT_VARIABLE rc)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "./shadelab test ${preset} -N failed (exit ${rc})")
