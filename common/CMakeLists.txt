@@ -19,7 +19,7 @@ add_library(shadelab_common STATIC
   gpu/shader_source.cpp gpu/shader_program.cpp gpu/shader_library.cpp gpu/gpu_mesh.cpp
   gpu/draw_objects.cpp gpu/parameter_uniforms.cpp gpu/texture.cpp
   app/chapter_description.cpp app/command_line.cpp app/control_panel.cpp
-  app/solution_compare.cpp app/app.cpp
+  app/solution_compare.cpp app/window_scene.cpp app/app.cpp
   app/lesson_registry.cpp app/pipeline.cpp app/formula_probe.cpp
   ${IMGUI_OPENGL3_BACKEND})
 target_include_directories(shadelab_common PUBLIC ${PROJECT_SOURCE_DIR})

@@ -7,9 +7,9 @@
 #   errors     bad input must give a one-line message and the right exit code
 # plus a float-target (PFM) smoke render per chapter. The tests are made from what each chapter
 # declares in its chapter.json, read once at configure time (cmake/ChapterDeclarations.cmake:
-# the SHADELAB_DECLARED_* variables); tests of one chapter's own (the window path, chapter 09's
-# std140 layout, chapter 10's culling) are declared in that chapter's CMakeLists.txt with the
-# tools built here.
+# the SHADELAB_DECLARED_* variables), and the window path per chapter; tests of one chapter's
+# own (chapter 09's std140 layout, chapter 10's culling) are declared in that chapter's
+# CMakeLists.txt with the tools built here.
 set(TEST_OUTPUT ${SHADELAB_TEST_OUTPUT})
 
 add_executable(golden_check golden_check.cpp)
@@ -18,6 +18,7 @@ add_executable(image_check image_check.cpp)
 target_link_libraries(image_check PRIVATE shadelab_common shadelab_warnings)
 
 get_property(chapters GLOBAL PROPERTY SHADELAB_CHAPTERS)
+find_program(XVFB_RUN xvfb-run)
 
 # --- unit tests ----------------------------------------------------------------------------
 include(doctest)
@@ -68,6 +69,15 @@ foreach(chapter IN LISTS chapters)
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${chapter}> -DIMAGE_CHECK=$<TARGET_FILE:image_check>
                    -DOUT=${TEST_OUTPUT}/smoke/${chapter}.pfm -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_render.cmake)
   set_tests_properties(smoke/${chapter} PROPERTIES LABELS "${chapter};smoke")
+  # The window path under Xvfb: a few frames, the later ones shown from the scene's image
+  # (common/app/window_scene.hpp), must show right of the sidebar what --render draws.
+  if(XVFB_RUN)
+    add_test(NAME window/${chapter}
+             COMMAND ${CMAKE_COMMAND} -DXVFB_RUN=${XVFB_RUN} -DEXE=$<TARGET_FILE:${chapter}>
+                     -DIMAGE_CHECK=$<TARGET_FILE:image_check> -DOUT=${TEST_OUTPUT}/window/${chapter}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/window_test.cmake)
+    set_tests_properties(window/${chapter} PROPERTIES LABELS "${chapter};window")
+  endif()
   # Views named edge_cases*.json hold the inputs where the formulas are undefined unless guarded
   # (shininess 0, a light on the surface, range 0, ...): their float renders must be finite too.
   file(GLOB edge_views CONFIGURE_DEPENDS ${SHADELAB_CHAPTERS_DIR}/${chapter}/views/edge_cases*.json)

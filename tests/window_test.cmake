@@ -1,6 +1,8 @@
 # The window path: under Xvfb, run a few frames with the sidebar, save a screenshot, and check
 # that right of the sidebar (340 pixels at 100% scale, kPanelWidth) it shows exactly what the
 # offscreen render of the same view at the scene area's size shows: the sidebar covers nothing.
+# The top 32 rows are left out, where a side-by-side view's labels (app.cpp's label_split, 8
+# pixels down, one line of text) cover the scene.
 file(MAKE_DIRECTORY ${OUT})
 set(shot ${OUT}/window.png)
 set(reference ${OUT}/offscreen.png)
@@ -15,7 +17,8 @@ execute_process(COMMAND ${EXE} --size 940x720 --render ${reference} RESULT_VARIA
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "the offscreen reference render failed (exit ${rc})")
 endif()
-execute_process(COMMAND ${IMAGE_CHECK} region ${shot} ${reference} 340 RESULT_VARIABLE rc
+execute_process(COMMAND ${IMAGE_CHECK} region ${shot} ${reference} 340 --below 32
+                RESULT_VARIABLE rc
                 OUTPUT_VARIABLE checked)
 message(STATUS "${checked}")
 if(NOT rc EQUAL 0)

@@ -21,6 +21,7 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "common/app/chapter_description.hpp"
@@ -30,6 +31,7 @@
 #include "common/app/lesson_registry.hpp"
 #include "common/app/pipeline.hpp"
 #include "common/app/solution_compare.hpp"
+#include "common/app/window_scene.hpp"
 #include "common/scene/scene.hpp"
 #include "common/core/error.hpp"
 #include "common/platform/context.hpp"
@@ -288,7 +290,7 @@ void run_window(Pipeline& pipeline, View view, const Settings& settings) {
     compare = std::make_unique<SolutionCompare>(
         fs::canonical("/proc/self/exe").parent_path() / chapter.name);
   }
-  std::unique_ptr<RenderTarget> target;
+  WindowScene shown_scene;
   Camera camera = scene.view.camera;
   const std::string backend = gl_description("window");
   int screenshots = 0;
@@ -298,40 +300,51 @@ void run_window(Pipeline& pipeline, View view, const Settings& settings) {
     std::cout << "saved " << fs::absolute(path).string() << "\n";
   };
   PanelState panel;
-  std::deque<double> frame_times;  // the last render times, ms
+  std::deque<double> frame_times;  // the last whole frames, ms: what the user sees of the window
+  auto frame_started = std::chrono::steady_clock::now();
+  bool redraw = true;  // a new pipeline (a model dropped) or new shaders
   for (int frame = 1; !window.should_close(); ++frame) {
     window.begin_frame();
-    if (shaders->reload_changed()) std::cout << "shaders reloaded\n";
+    if (shaders->reload_changed()) {
+      std::cout << "shaders reloaded\n";
+      redraw = true;
+    }
     const glm::ivec2 whole = window.framebuffer_size();
     // The scene gets the window right of the sidebar (the panel state of the last frame).
     const int left = std::min(panel_pixels(panel), std::max(whole.x - 1, 0));
     const glm::ivec2 size(whole.x - left, whole.y);
     if (size.x <= 0 || size.y <= 0) {  // minimised
       window.end_frame();
+      frame_started = std::chrono::steady_clock::now();
       continue;
-    }
-    if (!target || target->width() != size.x || target->height() != size.y) {
-      target = std::make_unique<RenderTarget>(size.x, size.y);
     }
     const glm::vec2 drag = window.drag();
     orbit(camera, -drag.x * 0.01F, -drag.y * 0.01F);
     if (const float wheel = window.wheel(); wheel != 0.0F) zoom(camera, wheel > 0 ? 0.9F : 1.1F);
+    if (window.key_pressed(GLFW_KEY_R)) shown_scene.toggle_preview();
 
-    const auto started = std::chrono::steady_clock::now();
-    pipeline.render(*target, camera);
-    glFinish();  // the render's own time, not the time to queue it
-    const std::chrono::duration<double, std::milli> took =
-        std::chrono::steady_clock::now() - started;
-    frame_times.push_back(took.count());
-    if (frame_times.size() > 30) frame_times.pop_front();
-    if (compare) compare->apply(scene, camera, *target, drag == glm::vec2(0.0F));
-    // Show the float image beside the panel; the blit clamps to the window's 8-bit buffer.
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, target->framebuffer());
+    // The scene is drawn again only when what it shows changed (shown_scene's key: the view
+    // with the camera, the size, the comparison's mode), smaller while the user moves it.
+    View drawn = scene.view;
+    drawn.camera = camera;
+    const std::string key = view_to_json(drawn) + std::to_string(size.x) + "x" +
+                            std::to_string(size.y) + (compare ? compare->mode_name() : "");
+    const bool held = ImGui::IsMouseDown(ImGuiMouseButton_Left) ||
+                      ImGui::IsMouseDown(ImGuiMouseButton_Right);
+    if (shown_scene.update(pipeline, camera, size, key, std::exchange(redraw, false), held) &&
+        compare) {
+      compare->apply(scene, camera, shown_scene.shown(),
+                     shown_scene.shows_full() && !shown_scene.moving());
+    }
+    // Show the float image beside the panel; the blit clamps to the window's 8-bit buffer and
+    // scales a preview up.
+    const RenderTarget& image = shown_scene.shown();
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, image.framebuffer());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     glClearColor(0.0F, 0.0F, 0.0F, 1.0F);
     glClear(GL_COLOR_BUFFER_BIT);
-    glBlitFramebuffer(0, 0, size.x, size.y, left, 0, whole.x, whole.y, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
+    glBlitFramebuffer(0, 0, image.width(), image.height(), left, 0, whole.x, whole.y,
+                      GL_COLOR_BUFFER_BIT, shown_scene.shows_full() ? GL_NEAREST : GL_LINEAR);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, whole.x, whole.y);
 
@@ -343,8 +356,12 @@ void run_window(Pipeline& pipeline, View view, const Settings& settings) {
     status.chapter = chapter.name;
     status.backend = backend;
     status.shader_error = shaders->error();
-    status.frame_ms = sorted[sorted.size() / 2];
-    status.frames_timed = static_cast<int>(sorted.size());
+    status.frame_ms = shown_scene.full_ms();
+    status.frames_timed = shown_scene.full_renders();
+    status.window_ms = sorted.empty() ? 0.0 : sorted[sorted.size() / 2];
+    status.window_frames = static_cast<int>(sorted.size());
+    status.preview_divisor = shown_scene.preview_divisor();
+    status.preview_enabled = shown_scene.preview_enabled();
     status.frame_note = pipeline.frame_note();
     if (compare) status.extra = [&] { compare->panel(); };
     const PanelRequests requests =
@@ -359,7 +376,11 @@ void run_window(Pipeline& pipeline, View view, const Settings& settings) {
       std::cout << "saved " << fs::absolute(path).string() << "\n";
     }
     if (requests.screenshot || window.key_pressed(GLFW_KEY_S)) {
-      save(target->read(),
+      // Always the full-size image, also of a scene caught while it moves.
+      if (shown_scene.make_full(pipeline, camera) && compare) {
+        compare->apply(scene, camera, shown_scene.shown(), true);
+      }
+      save(shown_scene.shown().read(),
            std::string(chapter.name) + "-" + std::to_string(++screenshots) + ".png");
     }
     if (window.key_pressed(GLFW_KEY_ESCAPE)) window.close();
@@ -380,6 +401,7 @@ void run_window(Pipeline& pipeline, View view, const Settings& settings) {
       }
       shaders = &pipeline.shaders();
       camera = scene.view.camera;
+      redraw = true;
     }
 
     const bool last = settings.frames > 0 && frame >= settings.frames;
@@ -390,10 +412,17 @@ void run_window(Pipeline& pipeline, View view, const Settings& settings) {
     } else {
       window.end_frame();
     }
+    const auto frame_ended = std::chrono::steady_clock::now();
+    frame_times.push_back(
+        std::chrono::duration<double, std::milli>(frame_ended - frame_started).count());
+    if (frame_times.size() > 30) frame_times.pop_front();
+    frame_started = frame_ended;
     if (last) {
-      // The panel's figure, for whoever timed a run with --frames (it is in the screenshot too).
+      // The panel's figures, for whoever timed a run with --frames (they are in the screenshot
+      // too, as of the frame before).
       std::cout << frame_time_line(status, scene.view.lights.size())
-                << (status.frame_note.empty() ? "" : "; " + status.frame_note) << "\n";
+                << (status.frame_note.empty() ? "" : "; " + status.frame_note) << "; "
+                << window_time_line(status) << "\n";
       window.close();
     }
   }

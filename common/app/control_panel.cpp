@@ -200,6 +200,17 @@ std::string frame_time_line(const PanelStatus& status, std::size_t lights) {
   return text.data();
 }
 
+std::string window_time_line(const PanelStatus& status) {
+  std::array<char, 96> text{};
+  const int divisor = status.preview_enabled ? status.preview_divisor : 1;
+  const std::string moving = divisor > 1 ? "1/" + std::to_string(divisor) + " size (R)"
+                             : status.preview_enabled ? std::string("full size")
+                                                      : std::string("full size (R)");
+  std::snprintf(text.data(), text.size(), "window %.1f ms a frame; moving: %s", status.window_ms,
+                moving.c_str());
+  return text.data();
+}
+
 PanelRequests draw_control_panel(Lesson& lesson, const ViewSchema& schema, Scene& scene,
                                  PanelState& state, const PanelStatus& status) {
   PanelRequests requests;
@@ -223,6 +234,7 @@ PanelRequests draw_control_panel(Lesson& lesson, const ViewSchema& schema, Scene
   if (ImGui::Button("<", ImVec2(ImGui::GetFrameHeight(), 0.0F))) state.open = false;
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("hide the controls");
   ImGui::TextUnformatted(frame_time_line(status, scene.view.lights.size()).c_str());
+  ImGui::TextUnformatted(window_time_line(status).c_str());
   if (!status.frame_note.empty()) ImGui::TextUnformatted(status.frame_note.c_str());
   if (!status.shader_error.empty()) {
     // A broken edit keeps the last good program on screen; say so, with the compiler's words.

@@ -41,6 +41,15 @@ void SolutionCompare::panel() {
   if (!error_.empty()) ImGui::TextColored(ImVec4(1.0F, 0.4F, 0.4F, 1.0F), "%s", error_.c_str());
 }
 
+const char* SolutionCompare::mode_name() const {
+  switch (mode_) {
+    case Mode::student: return "yours";
+    case Mode::solution: return "solution";
+    case Mode::difference: return "difference";
+  }
+  return "";
+}
+
 void SolutionCompare::render_solution(const std::string& view_json, int width, int height) {
   const fs::path view = folder_ / "view.json";
   const fs::path image = folder_ / "solution.pfm";

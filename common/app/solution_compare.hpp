@@ -28,6 +28,8 @@ class SolutionCompare {
   // After the student's frame is in `target`: replaces it with the solution or the difference
   // when those are shown. `settled` is false while the user drags (no new solution render).
   void apply(const Scene& scene, const Camera& camera, const RenderTarget& target, bool settled);
+  // What is shown, as a word: the window draws its scene again when this changes.
+  [[nodiscard]] const char* mode_name() const;
 
  private:
   void render_solution(const std::string& view_json, int width, int height);
