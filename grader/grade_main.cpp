@@ -183,8 +183,11 @@ int main(int argc, char** argv) {
             "): name one with --reference-cache DIR");
       }
       const grader::TemporaryFolder temporary("shadelab-bake", fs::perms::owner_all);
+      // No chapter named: every chapter with an exercise, as a grading run takes them.
       const grader::ReferenceCounts made = grader::prepare_references(
-          paths, grader::views_to_grade(paths, request.chapters, request.hidden_views),
+          paths,
+          grader::views_to_grade(paths, request.chapters.empty() ? known : request.chapters,
+                                 request.hidden_views),
           temporary.path() / "references", request.reference_cache, request.seconds_per_render,
           request.backend);
       std::cout << "references: " << made.rendered << " rendered, " << made.from_cache

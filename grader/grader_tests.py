@@ -559,6 +559,13 @@ def test_references(grader, work):
                   f"--bake-references renders them ({bake.returncode}: {bake.stdout.strip()})")
     after = run("after_bake", into=baked)
     checks.expect(after is not None and after["rendered"] == 0, f"then none is rendered ({after})")
+    every = sum(len(list((CHAPTERS / c / "views").glob("*.json"))) for c in exercise_chapters())
+    bake = subprocess.run([grader, "--reference-cache", str(baked), "--bake-references"],
+                          capture_output=True, text=True, timeout=900)
+    checks.expect(bake.returncode == 0 and f"references: {every - views + 1} rendered, "
+                  f"{views - 1} already" in bake.stdout,
+                  f"with no chapter named it bakes every chapter's {every} views, 04's from before "
+                  f"({bake.returncode}: {bake.stdout.strip()})")
 
     # Two graders racing on an empty cache: both finish, and every entry is whole.
     raced = work / "raced"

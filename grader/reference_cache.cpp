@@ -1,13 +1,12 @@
 #include "reference_cache.hpp"
 
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <string>
+#include <sys/stat.h>
 #include <system_error>
+#include <unistd.h>
 #include <utility>
 #include <vector>
 
@@ -81,8 +80,8 @@ void ReferenceCache::store(const std::string& tree, const std::string& chapter,
   const fs::path incoming(pattern);
   remove_on_signal(incoming);
   for (const char* extension : {".pfm", ".seconds"}) {
-    fs::copy_file(without_extension.string() + extension, incoming / (std::string("image") +
-                                                                       extension));
+    fs::copy_file(without_extension.string() + extension,
+                  incoming / (std::string("image") + extension));
   }
   const fs::path entry = root_ / tree / chapter / view_key;
   fs::create_directories(entry.parent_path());
