@@ -93,7 +93,9 @@ constexpr int kExitTimedOut = 124;  // timeout(1)'s code, which the grader reads
 // caller that wants the remaining views starts the program again after that one.
 class Watchdog {
  public:
-  Watchdog() : thread_([this] { watch(); }) {}
+  // Its message goes to the program's own stderr as it is now, not to a view's log: the log
+  // holds what the view said, as a run of its own would have.
+  Watchdog() : stderr_(::fcntl(2, F_DUPFD_CLOEXEC, 0)), thread_([this] { watch(); }) {}
   Watchdog(const Watchdog&) = delete;
   Watchdog& operator=(const Watchdog&) = delete;
   ~Watchdog() {
@@ -103,6 +105,7 @@ class Watchdog {
     }
     wake_.notify_all();
     thread_.join();
+    if (stderr_ >= 0) ::close(stderr_);
   }
   // From now on the view has `seconds`; `message` is what stderr gets when it overruns.
   void arm(double seconds, std::string message) {
@@ -131,12 +134,14 @@ class Watchdog {
         wake_.wait_until(lock, deadline_);
       } else {
         // write(2), not std::cerr: the main thread may be inside a stream when this fires.
-        [[maybe_unused]] const ssize_t written = ::write(2, message_.data(), message_.size());
+        [[maybe_unused]] const ssize_t written =
+            ::write(stderr_ >= 0 ? stderr_ : 2, message_.data(), message_.size());
         std::_Exit(kExitTimedOut);
       }
     }
   }
 
+  int stderr_;
   std::mutex mutex_;
   std::condition_variable wake_;
   bool stop_ = false;
@@ -155,8 +160,8 @@ class Redirect {
     std::cout.flush();
     const int file = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (file < 0) throw Error("cannot write the log " + log.string() + ": check the folder");
-    saved_out_ = ::dup(1);
-    saved_err_ = ::dup(2);
+    saved_out_ = ::fcntl(1, F_DUPFD_CLOEXEC, 0);
+    saved_err_ = ::fcntl(2, F_DUPFD_CLOEXEC, 0);
     ::dup2(file, 1);
     ::dup2(file, 2);
     ::close(file);
@@ -199,9 +204,11 @@ int render_view_list(std::unique_ptr<Pipeline> first, const Settings& settings) 
     const auto started = std::chrono::steady_clock::now();
     if (watchdog) {
       if (job.seconds > 0.0) {
+        char limit[32];
+        std::snprintf(limit, sizeof limit, "%.3g", job.seconds);
         watchdog->arm(job.seconds, std::string(chapter.name) + ": the view " + job.view.string() +
-                                       " took longer than its " + std::to_string(job.seconds) +
-                                       " s; stopped\n");
+                                       " took longer than its " + limit +
+                                       " s; stopped (exit code 124)\n");
       } else {
         watchdog->disarm();
       }

@@ -97,7 +97,7 @@ std::vector<ViewJob> read_view_list(const std::filesystem::path& file) {
   nlohmann::json json;
   try {
     json = parse_json(in);
-  } catch (const Error& error) {
+  } catch (const std::exception& error) {  // parse_json's Error or nlohmann's parse_error
     throw UsageError("the view list " + file.string() + " is not JSON: " + error.what());
   }
   if (!json.is_array() || json.empty()) {
