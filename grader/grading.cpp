@@ -1483,14 +1483,21 @@ class Grader {
   }
 
   // Renders a chapter's views with the chapter's program (the solution's, running the
-  // student's shaders, or the exercise's, built from the student's C++), each view a process of
-  // its own with its own time limit, all in one sandbox: the GL driver's shader cache, in the
-  // sandbox's bounded /tmp, serves every view after the first, and nothing outlives the
-  // sandbox. A shell inside runs the views in turn, stopping at a time-out (a program that
-  // hung once will hang again), and sends back each view's image, output and exit status as
-  // one archive through a pipe. The student's code runs beside that shell and could tamper with
-  // what it sends, but only with this chapter's results, which are the student's own anyway.
-  // Returns one result per case, its image in side_output.
+  // student's shaders, or the exercise's, built from the student's C++), all in one process and
+  // one sandbox: --render-views makes one context and compiles each shader program once for
+  // every view, where a process per view paid a context and a link (from the driver's cache) each
+  // time. Each view still fails alone: the program writes each view's output to its own log and
+  // its exit code and time to its own status file, and keeps each view's time limit with a
+  // watchdog thread (a hung shader never gives control back) that ends the process with 124. A
+  // shell inside runs the program, and when it ends before the last view (a crash in the driver,
+  // an output flood, a time-out) gives the first view without a status the program's exit code
+  // and the time it took, then starts the program again after that view; after a time-out it
+  // stops (a program that hung once will hang again). The shell's own timeout, the remaining
+  // views' limits together, stops a program whose watchdog the student's C++ turned off. The
+  // shell sends back each view's image, output and exit status as one archive through a pipe.
+  // The student's code runs beside that shell and could tamper with what it sends, but only with
+  // this chapter's results, which are the student's own anyway. Returns one result per case, its
+  // image in side_output.
   struct Render {
     ProcessResult run;
     double seconds = 0.0;
@@ -1509,20 +1516,53 @@ class Grader {
     const Sandbox sandbox = render_sandbox(chapter, cases);
     const std::string backend =
         request_.backend.empty() ? "" : " --backend " + shell_word(request_.backend);
+    const std::string count = std::to_string(cases.size());
+    // The lists are written before anything of the student's runs: list i holds views i to the
+    // last, for a start after view i - 1 ended the program.
     std::string script = "cd " + kInsideResults.string() + " || exit 1\n";
+    std::string limits_by_start = "case $i in\n";
     double seconds = 30.0;  // the shell, the archive
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-      const std::string n = std::to_string(i);
-      const double limit = render_seconds(*cases[i]);
-      seconds += limit + 2.0;
-      script += "s=$(date +%s%N); timeout -k 2 " + std::to_string(limit) + " " +
-                kInsideProgram.string() + " --view " +
-                (kInside / "views" / (n + ".json")).string() + " --render " +
-                (kInsideResults / (n + ".pfm")).string() + " --size " + kSize + " --shaders " +
-                kInsideSubmission.string() + backend + " >" + n + ".log 2>&1 3>&-; c=$?; " +
-                "echo \"$c $(( ($(date +%s%N) - s) / 1000000 ))\" >" + n + ".status; " +
-                "[ $c -eq 124 ] && exit 0\n";
+    double remaining = 0.0;
+    for (std::size_t i = cases.size(); i-- > 0;) {
+      remaining += render_seconds(*cases[i]) + 2.0;
+      limits_by_start += std::to_string(i) + ") t=" + std::to_string(remaining) + " ;;\n";
     }
+    limits_by_start += "esac\n";
+    seconds += remaining;
+    for (std::size_t start = 0; start < cases.size(); ++start) {
+      nlohmann::json list = nlohmann::json::array();
+      for (std::size_t i = start; i < cases.size(); ++i) {
+        const std::string n = std::to_string(i);
+        list.push_back({{"view", (kInside / "views" / (n + ".json")).string()},
+                        {"output", (kInsideResults / (n + ".pfm")).string()},
+                        {"log", (kInsideResults / (n + ".log")).string()},
+                        {"status", (kInsideResults / (n + ".status")).string()},
+                        {"seconds", render_seconds(*cases[i])}});
+      }
+      script += "cat >list-" + std::to_string(start) + ".json <<'END_OF_LIST'\n" + list.dump() +
+                "\nEND_OF_LIST\n";
+    }
+    script += "i=0\n"
+              "while [ $i -lt " + count + " ]; do\n" + limits_by_start +
+              "  s=$(date +%s%N)\n"
+              "  timeout -k 2 $t " + kInsideProgram.string() + " --render-views list-$i.json" +
+              " --size " + kSize + " --shaders " + kInsideSubmission.string() + backend +
+              " >run.log 2>&1 3>&-; c=$?\n"
+              "  e=$(( ($(date +%s%N) - s) / 1000000 ))\n"
+              // The views this start finished; what is left of its time is the next one's.
+              "  j=$i\n"
+              "  while [ $j -lt " + count + " ] && [ -f $j.status ]; do\n"
+              "    read x m <$j.status; case $m in ''|*[!0-9]*) m=0 ;; esac\n"
+              "    e=$((e - m)); j=$((j + 1))\n"
+              "  done\n"
+              "  [ $j -ge " + count + " ] && break\n"
+              // Ended before the view's log was opened: what it said is the view's.
+              "  [ -e $j.log ] || cp run.log $j.log\n"
+              "  [ $e -ge 0 ] || e=0\n"
+              "  echo \"$c $e\" >$j.status\n"
+              "  [ $c -eq 124 ] && break\n"
+              "  i=$((j + 1))\n"
+              "done\n";
     ProcessLimits limits = render_limits(seconds);
     limits.side_output = true;
     limits.side_output_bytes = 256U << 20;
