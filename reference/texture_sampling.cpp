@@ -79,6 +79,12 @@ std::optional<glm::dvec2> surface_uv(Shape shape, const Vec3& p) {
   }
 }
 
+MapSource map_source(const Options& parameters, const std::string& name,
+                     const std::vector<std::string>& files) {
+  if (const MapFile* file = parameters.map_file(name)) return {file, nullptr};
+  return {nullptr, &files.at(static_cast<std::size_t>(parameters.choice_index(name)))};
+}
+
 const TextureImage& TextureCache::get(const std::string& file) {
   auto found = images_.find(file);
   if (found == images_.end()) {

@@ -13,8 +13,10 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "common/gpu/texture.hpp"
+#include "common/scene/options.hpp"
 #include "reference/formulas.hpp"
 #include "reference/ray_cast.hpp"
 
@@ -32,6 +34,16 @@ Vec3 sample_texture(const TextureImage& image, glm::dvec2 uv, bool bilinear, Dec
 // common/scene/primitives.cpp lays them out; none for the torus and OBJ meshes, which the
 // reference does not texture.
 std::optional<glm::dvec2> surface_uv(Shape shape, const Vec3& point);
+
+// What a map parameter samples: a view's own image file, or the project's file of its built-in
+// choice, `files[choice index]` ("" for "none").
+struct MapSource {
+  const MapFile* file = nullptr;
+  const std::string* builtin = nullptr;
+  [[nodiscard]] bool empty() const { return file == nullptr && builtin->empty(); }
+};
+MapSource map_source(const Options& parameters, const std::string& name,
+                     const std::vector<std::string>& files);
 
 // Texture images by file name (assets/textures/), or a view's own file (read_map_image, as
 // the lessons read it), each file read once.

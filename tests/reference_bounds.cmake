@@ -29,3 +29,21 @@ foreach(chapter IN LISTS chapters)
     set_tests_properties(reference/${chapter}/${name} PROPERTIES LABELS "${chapter};reference")
   endforeach()
 endforeach()
+
+# Chapter 12's maps from image files, which no view of its own names: an albedo photo (sRGB) and
+# a roughness map (linear) on a floor, held to the chapter's bounds. The reference samples both
+# files (12's reference_model.cpp); with either map left out of it, this fails (measured: the
+# roughness map ignored, 8-bit max 70 p99 66; the albedo, max 135 p99 127; with both, max 2 p99 1).
+if(TARGET 12_cook_torrance)
+  set(bounds ${SHADELAB_DECLARED_12_cook_torrance_BOUNDS})
+  list(GET bounds 0 max_bound)
+  list(GET bounds 1 p99_bound)
+  add_test(NAME reference/12_cook_torrance/file_maps
+           COMMAND reference_check --exe $<TARGET_FILE:12_cook_torrance>
+                   --view ${CMAKE_CURRENT_SOURCE_DIR}/data/12_file_maps/file_maps.json
+                   --size 128x128 --max-8bit ${max_bound} --p99-8bit ${p99_bound}
+                   --render ${TEST_OUTPUT}/reference/12_cook_torrance/file_maps.pfm
+                   --error ${TEST_OUTPUT}/reference/12_cook_torrance/file_maps_error.png)
+  set_tests_properties(reference/12_cook_torrance/file_maps PROPERTIES
+                       LABELS "12_cook_torrance;reference")
+endif()

@@ -14,26 +14,14 @@
 namespace {
 
 using shadelab::reference::Decode;
+using shadelab::reference::map_source;
+using shadelab::reference::MapSource;
 using shadelab::reference::Vec3;
 
 struct TexturedSurface {
   lesson::reference::Reflectance reflectance;
   Vec3 emission{0.0};
 };
-
-// What a map parameter samples: a view's own image file, or the project's file of its built-in
-// choice ("" for "none").
-struct MapSource {
-  const shadelab::MapFile* file = nullptr;
-  const std::string* builtin = nullptr;
-  [[nodiscard]] bool empty() const { return file == nullptr && builtin->empty(); }
-};
-
-MapSource map_source(const shadelab::Options& parameters, const std::string& name,
-                     const std::vector<std::string>& files) {
-  if (const shadelab::MapFile* file = parameters.map_file(name)) return {file, nullptr};
-  return {nullptr, &files.at(static_cast<std::size_t>(parameters.choice_index(name)))};
-}
 
 TexturedSurface textured_surface(const shadelab::reference::SurfacePoint& point,
                                  glm::dvec2 uv, bool bilinear, Decode colors,

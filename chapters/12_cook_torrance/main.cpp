@@ -9,6 +9,7 @@
 
 #include "04_ambient/light_uniforms.hpp"
 #include "08_point_and_spot_lights/spot.hpp"
+#include "12_cook_torrance/material_maps.hpp"
 #include "common/app/lesson.hpp"
 #include "common/gpu/texture.hpp"
 
@@ -17,6 +18,9 @@ namespace {
 // The texture units of chapter 11's samplers (11_textures_and_gamma/surface_maps.glsl).
 constexpr int kAlbedoUnit = 0;
 constexpr int kMaterialUnit = 1;  // u_specular_texture: the tiles' specular map, linear data
+// The data maps of material_maps.glsl: an image file's red channel each, linear.
+constexpr int kRoughnessUnit = 2;
+constexpr int kMetallicUnit = 3;
 
 class CookTorrance final : public shadelab::Lesson {
  public:
@@ -38,11 +42,17 @@ class CookTorrance final : public shadelab::Lesson {
                           "0 a dielectric (F0 = 4%, a diffuse albedo), 1 a metal (F0 = albedo)");
     // Chapter 11's maps and the uv scale its vertex shader reads (material_maps.glsl).
     // Either may name an image file instead: the albedo is sRGB colour, the material map data.
-    parameters.add_map("albedo_map", {"none", "tiles"}, shadelab::MapRole::color,
+    parameters.add_map("albedo_map", lesson::kMaterialAlbedoMaps, shadelab::MapRole::color,
                        "the albedo's texture (times color)");
-    parameters.add_map("material_map", {"none", "tiles"}, shadelab::MapRole::data,
+    parameters.add_map("material_map", lesson::kMaterialMaps, shadelab::MapRole::data,
                        "roughness x (1 - s), metallic x s^2, s from the tiles' specular "
                        "map (or the red channel of a file)");
+    // The PBR extension of .mtl files (map_Pr, map_Pm) and glTF 2.0 keep the two numbers in maps
+    // of their own: an image file's red channel, linear data, times the object's number.
+    parameters.add_map("roughness_map", lesson::kFileOnlyMaps, shadelab::MapRole::data,
+                       "an image file: roughness x its red channel");
+    parameters.add_map("metallic_map", lesson::kFileOnlyMaps, shadelab::MapRole::data,
+                       "an image file: metallic x its red channel");
     parameters.add_number("uv_scale", 1.0, 0.0, 1e4, "how many times the textures repeat");
   }
 
@@ -56,10 +66,10 @@ class CookTorrance final : public shadelab::Lesson {
         &shaders.program({"11_textures_and_gamma/textured.vert", "cook_torrance.frag", {}});
     objects_.load(scene);
     albedo_ = shadelab::Texture(
-        shadelab::read_texture_image(shadelab::texture_path("tiles_albedo.png"), true),
+        shadelab::read_texture_image(shadelab::texture_path(lesson::kMaterialAlbedoFiles[1]), true),
         shadelab::ColorSpace::srgb);
     material_ = shadelab::Texture(
-        shadelab::read_texture_image(shadelab::texture_path("tiles_specular.png"), true),
+        shadelab::read_texture_image(shadelab::texture_path(lesson::kMaterialFiles[1]), true),
         shadelab::ColorSpace::linear);
     files_.clear();
     for (const shadelab::MapFile& file : shadelab::map_files(scene.view)) {
@@ -76,6 +86,8 @@ class CookTorrance final : public shadelab::Lesson {
     program_->set("u_attenuation_mode", 0);
     program_->set("u_albedo_texture", kAlbedoUnit);
     program_->set("u_specular_texture", kMaterialUnit);
+    program_->set("u_roughness_texture", kRoughnessUnit);
+    program_->set("u_metallic_texture", kMetallicUnit);
     lesson::set_lights(*program_, frame.scene.view.lights);
     // u_roughness and u_metallic per object, as declared; a view's own map files per object.
     objects_.draw_without_lights(*program_, frame, [&](std::size_t object) {
@@ -87,6 +99,13 @@ class CookTorrance final : public shadelab::Lesson {
       };
       bind("albedo_map", albedo_, kAlbedoUnit);
       bind("material_map", material_, kMaterialUnit);
+      // No built-in texture: without a file the shader does not sample the unit.
+      for (const auto& [map, unit] :
+           {std::pair("roughness_map", kRoughnessUnit), std::pair("metallic_map", kMetallicUnit)}) {
+        if (const shadelab::MapFile* file = parameters.map_file(map)) {
+          files_.at(*file).bind(unit, shadelab::TextureFilter::trilinear);
+        }
+      }
     });
   }
 

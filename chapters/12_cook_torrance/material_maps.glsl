@@ -1,10 +1,15 @@
 // Chapter 12: roughness and metallic per pixel, from chapter 11's textures. The albedo comes from
 // chapter 11's albedo map (decoded from sRGB by the sampler); the two material numbers from its
 // specular map, linear data, read the way glTF 2.0 reads a metallic-roughness texture: the
-// object's own roughness and metallic are factors that the texel scales.
+// object's own roughness and metallic are factors that the texel scales. A view's (or an .mtl's)
+// roughness and metallic maps scale them the same way, each from its own file's red channel.
 #include "11_textures_and_gamma/surface_maps.glsl"
 
 uniform int u_material_map;  // the object's "material_map": 0 none, 1 the tiles' specular map
+uniform int u_roughness_map;  // 0 none, else an image file on u_roughness_texture
+uniform int u_metallic_map;   // 0 none, else an image file on u_metallic_texture
+uniform sampler2D u_roughness_texture;  // linear data, never decoded
+uniform sampler2D u_metallic_texture;
 
 struct Material {
   vec3 albedo;
@@ -26,6 +31,8 @@ Material surface_material(vec2 uv) {
     m.roughness *= 1.0 - s;
     m.metallic *= s * s;
   }
+  if (u_roughness_map != 0) m.roughness *= texture(u_roughness_texture, uv).r;
+  if (u_metallic_map != 0) m.metallic *= texture(u_metallic_texture, uv).r;
   return m;
 }
 // [material-maps]

@@ -292,20 +292,23 @@ void apply_material(const ObjMaterial& material, const ObjectReader& reader, Obj
   const auto map = [&](const char* name, const char* keyword) {
     const OptionSpec* spec = declared(name, OptionSpec::Kind::choice);
     const auto found = material.maps.find(keyword);
-    if (spec == nullptr || spec->map_role == MapRole::none || found == material.maps.end()) return;
+    if (spec == nullptr || spec->map_role == MapRole::none || found == material.maps.end()) {
+      return false;
+    }
     const std::string where = object.obj_path.string() + ": material '" + material.name +
                               "': " + keyword + " " + found->second.string();
     std::error_code status;
     if (!fs::is_regular_file(found->second, status)) {
       warnings.push_back(where + " not found; the material's colour is used instead");
-      return;
+      return false;
     }
     if (!is_image_file_name(found->second.string())) {
       warnings.push_back(where + " is not a PNG, JPEG, TGA or BMP file; the material's colour " +
                          "is used instead");
-      return;
+      return false;
     }
     parameters[name] = MapFile{found->second, spec->map_role == MapRole::color};
+    return true;
   };
   const glm::vec3 ks = material.specular;
   number("specular", static_cast<double>(ks.r + ks.g + ks.b) / 3.0);
@@ -317,9 +320,12 @@ void apply_material(const ObjMaterial& material, const ObjectReader& reader, Obj
   map("albedo_map", "map_Kd");
   map("specular_map", "map_Ks");
   map("emissive_map", "map_Ke");
+  // Kept on the material for chapter 13's normal map; no chapter declares one yet.
   map("normal_map", "norm");
-  map("roughness_map", "map_Pr");
-  map("metallic_map", "map_Pm");
+  // In the PBR extension a map_Pr or map_Pm is the value itself, where Pr and Pm are the value
+  // without a map; the chapter's number is the map's factor, so it is 1.
+  if (map("roughness_map", "map_Pr")) number("roughness", 1.0);
+  if (map("metallic_map", "map_Pm")) number("metallic", 1.0);
 }
 
 ObjectSpec read_object(ObjectReader& reader, const fs::path& file, const OptionSet& declared) {

@@ -182,4 +182,37 @@ TEST_SUITE("framework") {
     CHECK_FALSE(shadelab::mtl_texture_statement("newmtl map_Kd a.png").has_value());
     CHECK(shadelab::mtl_texture_statement("map_Kd -clamp on")->name.empty());
   }
+
+  TEST_CASE("the PBR extension's map_Pr and map_Pm reach chapter 12's data maps; norm is kept") {
+    const MaterialFolder folder;
+    shadelab::write_png(shadelab::Image(2, 2, glm::vec4(0.5F)), folder.path / "rough.png");
+    shadelab::write_png(shadelab::Image(2, 2, glm::vec4(0.5F)), folder.path / "metal.png");
+    shadelab::write_png(shadelab::Image(2, 2, glm::vec4(0.5F)), folder.path / "normal.png");
+    std::ofstream(folder.path / "pbr.obj") << "mtllib pbr.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                                              "usemtl Metal\nf 1 2 3\n";
+    std::ofstream(folder.path / "pbr.mtl") << "newmtl Metal\nKd 1 1 1\nPr 0.4\nmap_Pr rough.png\n"
+                                              "map_Pm metal.png\nmap_Bump -bm 2 normal.png\n";
+    std::vector<std::string> warnings;
+    const auto materials = shadelab::load_obj_materials(folder.path / "pbr.obj", warnings);
+    REQUIRE(materials.size() == 1);
+    CHECK(materials[0].maps.at("norm") == folder.path / "normal.png");  // for chapter 13
+    shadelab::ViewSchema schema;  // chapter 12's material parameters
+    schema.object.add_number("roughness", 0.5, 0.0, 1.0, "");
+    schema.object.add_number("metallic", 0.0, 0.0, 1.0, "");
+    schema.object.add_map("roughness_map", {"none"}, shadelab::MapRole::data, "");
+    schema.object.add_map("metallic_map", {"none"}, shadelab::MapRole::data, "");
+    const shadelab::View view = shadelab::parse_view(R"({"objects": [{"mesh": "pbr.obj"}]})",
+                                                     folder.path / "view.json", schema);
+    REQUIRE(view.objects.size() == 1);
+    const shadelab::Options& parameters = view.objects[0].parameters;
+    REQUIRE(parameters.map_file("roughness_map") != nullptr);
+    CHECK_FALSE(parameters.map_file("roughness_map")->srgb);  // data: decoded linear
+    CHECK(parameters.map_file("roughness_map")->path == folder.path / "rough.png");
+    REQUIRE(parameters.map_file("metallic_map") != nullptr);
+    CHECK_FALSE(parameters.map_file("metallic_map")->srgb);
+    // The map is the value; the chapter's number is its factor.
+    CHECK(parameters.number("roughness") == 1.0F);
+    CHECK(parameters.number("metallic") == 1.0F);
+    CHECK(view.warnings.empty());
+  }
 }
