@@ -109,6 +109,22 @@ foreach(chapter IN LISTS chapters)
   endforeach()
 endforeach()
 
+# A model dropped onto the window for real (label window): tests/xdnd_drop.c, an X client built
+# only for this test, speaks the XDND protocol to chapter 11's GLFW window under Xvfb, as a file
+# manager would; the program must load the model as one object per material.
+find_package(X11)
+if(XVFB_RUN AND X11_FOUND AND TARGET 11_textures_and_gamma)
+  add_executable(xdnd_drop xdnd_drop.c)
+  target_link_libraries(xdnd_drop PRIVATE X11::X11)
+  target_compile_definitions(xdnd_drop PRIVATE _POSIX_C_SOURCE=200809L)
+  add_test(NAME window/drop
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1600x24"
+                   ${SHADELAB_GLAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/window_drop_check.py
+                   --exe $<TARGET_FILE:11_textures_and_gamma> --dropper $<TARGET_FILE:xdnd_drop>
+                   --out ${TEST_OUTPUT}/window/drop)
+  set_tests_properties(window/drop PROPERTIES LABELS "11_textures_and_gamma;window" TIMEOUT 120)
+endif()
+
 # --- one-step-wrong shaders must fail the comparison ---------------------------------------------
 # Each chapter's chapter.json lists its known mistakes; those with "golden": {"TEST": "VIEW"}
 # replace one exact piece of a shader (it must occur exactly once, so a mutation cannot silently
