@@ -1,11 +1,10 @@
 #!/usr/bin/env python3
 """A model dropped onto a chapter's window, for real: under Xvfb (run this inside xvfb-run with a
-1280x1600 screen), the
-chapter opens its window, tests/xdnd_drop.c drops an OBJ file on it through the XDND protocol,
-as a file manager would, and the program must say it loaded the model as one object per
-material (two materials and the faces that use none: three), and the screen after the load
-must differ from the screen before it where the scene is. Both screenshots are kept as PNG files
-in --out, to look at.
+1280x1600 screen), the chapter opens its window, tests/xdnd_drop.c drops an OBJ file on it
+through the XDND protocol, as a file manager would, and the program must say it loaded the model
+as one object per material (two materials and the faces that use none: three), and the screen
+after the load must differ from the screen of the window without the drop. Both screenshots are
+kept as PNG files in --out, to look at.
 
     window_drop_check.py --exe build/bin/11_textures_and_gamma --dropper build/tests/xdnd_drop
                          --out build/test-output/window/drop
@@ -93,7 +92,7 @@ def main():
                                stdout=log, stderr=subprocess.STDOUT, cwd=out)
     failures = []
     try:
-        # The window is up when the dropper finds it; one more second for its first frames.
+        # The dropper waits for the window to say it takes drops (XdndAware).
         dropped = subprocess.run([args.dropper, "drop", str(model / "pair.obj")],
                                  capture_output=True, text=True, timeout=90)
         print(dropped.stdout + dropped.stderr, end="")
