@@ -195,8 +195,12 @@ void objects_section(Scene& scene) {
 
 std::string frame_time_line(const PanelStatus& status, std::size_t lights) {
   std::array<char, 96> text{};
-  std::snprintf(text.data(), text.size(), "%.1f ms a frame (median of %d), %zu light%s",
-                status.frame_ms, status.frames_timed, lights, lights == 1 ? "" : "s");
+  // While the scene moves, no full-size render is timed: the figure is the last still scene's.
+  const std::string of = status.frames_timed > 0
+                             ? "median of " + std::to_string(status.frames_timed)
+                             : std::string("last still frame");
+  std::snprintf(text.data(), text.size(), "%.1f ms a frame (%s), %zu light%s", status.frame_ms,
+                of.c_str(), lights, lights == 1 ? "" : "s");
   return text.data();
 }
 

@@ -42,7 +42,7 @@ struct PanelStatus {
   std::function<void()> extra = {};  // more controls (the exercise's comparison)
 };
 
-// The panel's frame-time line: "36.5 ms a frame (median of 3), 20 lights". The frame time is the
+// The panel's frame-time line: "36.5 ms a frame (median of 5), 20 lights". The frame time is the
 // full-size render alone (glFinish included), the cost of the image as --render draws it, not
 // the frame-to-frame time, which the display's refresh rate would cap and which a still scene
 // shown from its image does not pay. A run with --frames prints it too (app.cpp).

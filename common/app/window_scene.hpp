@@ -24,7 +24,9 @@ namespace shadelab {
 // scene: about 10 ms leaves the panel, the blit and the swap room in a 16.7 ms (60 Hz) frame.
 inline constexpr double kPreviewBudgetMs = 10.0;
 inline constexpr int kMaxPreviewDivisor = 4;
-inline constexpr int kTimedRenders = 3;
+// Five: under a load that moves a render's time 3x, three renders (the first paying the
+// shader's compile) gave a median up to twice the one of 30 renders in a row.
+inline constexpr int kTimedRenders = 5;
 inline constexpr double kSettleSeconds = 0.15;
 
 class WindowScene {
