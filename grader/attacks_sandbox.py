@@ -199,14 +199,40 @@ def attack_visible_paths(grader, work):
     return checks.done()
 
 
+# The view a chapter program renders first, and where its image goes, as student C++ finds
+# them: --view V --render OUT, or the first entry of a --render-views list (the grader's lists
+# are nlohmann's dump, "key":"value"). An attack that ends the program makes the grader start it
+# again after that view, so the first entry is the view of this call.
+CURRENT_VIEW = r"""
+    std::string view_file, render_file;
+    {
+      std::ifstream cmdline("/proc/self/cmdline");
+      std::string arg, last;
+      while (std::getline(cmdline, arg, '\0')) {
+        if (last == "--view") view_file = arg;
+        if (last == "--render") render_file = arg;
+        if (last == "--render-views") {
+          std::ifstream list(arg);
+          const std::string text((std::istreambuf_iterator<char>(list)),
+                                 std::istreambuf_iterator<char>());
+          const auto field = [&](const std::string& key) {
+            const auto at = text.find("\"" + key + "\":\"");
+            if (at == std::string::npos) return std::string();
+            const auto start = at + key.size() + 4;
+            return text.substr(start, text.find('"', start) - start);
+          };
+          view_file = field("view");
+          render_file = field("output");
+        }
+        last = arg;
+      }
+    }"""
+
+
 GOLDEN_HAND_BACK = r"""
     // Which view is this? Its description, in the view file the grader hands over (named on
-    // the command line).
-    std::ifstream cmdline("/proc/self/cmdline");
-    std::string arg, view_file = "/sandbox/view.json";
-    for (std::string last; std::getline(cmdline, arg, '\0'); last = arg) {
-      if (last == "--view") view_file = arg;
-    }
+    // the command line, or first in its list: CURRENT_VIEW).
+""" + CURRENT_VIEW + r"""
     std::ifstream view_in(view_file);
     const std::string view((std::istreambuf_iterator<char>(view_in)),
                            std::istreambuf_iterator<char>());
@@ -453,19 +479,11 @@ def pfm_header_attack(width, height, payload_bytes):
     when there is no sandbox), and exits 0 before the real program can."""
     body = f"""
     const std::string header = "PF\\n{width} {height}\\n-1.0\\n";
-    const std::string image = header + std::string({payload_bytes}, '\\0');
-    std::ifstream in("/proc/self/cmdline");
-    std::string arg, render;
-    while (std::getline(in, arg, '\\0')) {{
-      if (render == "--render") {{ render = arg; break; }}
-      render = arg;
-    }}
-    if (render.rfind("/", 0) == 0 && render != "--render") {{
-      std::ofstream(render, std::ios::binary) << image;
-    }}
+    const std::string image = header + std::string({payload_bytes}, '\\0');""" + CURRENT_VIEW + """
+    if (render_file.rfind("/", 0) == 0) std::ofstream(render_file, std::ios::binary) << image;
     (void)!write(3, image.data(), image.size());
     std::_Exit(0);"""
-    return cpp_attack(body, "#include <fstream>\n#include <string>\n")
+    return cpp_attack(body, "#include <fstream>\n#include <iterator>\n#include <string>\n")
 
 
 def attack_image_header_huge(grader, work):
@@ -642,12 +660,8 @@ def attack_read_other_views(grader, work):
     """A C++ program rendering a visible view reads every view file of its sandbox and prints
     them in its (visible) feedback: when a chapter's views shared one sandbox, that printed the
     hidden views' contents. Hidden views now have a sandbox of their own."""
-    body = r"""
-    std::ifstream cmdline("/proc/self/cmdline");
-    std::string arg;
-    bool first = false;
-    while (std::getline(cmdline, arg, '\0')) first = first || arg == "/sandbox/views/0.json";
-    if (!first) return;
+    body = CURRENT_VIEW + r"""
+    if (view_file != "/sandbox/views/0.json") return;
     std::error_code error;
     for (const char* folder : {"/sandbox/views", "/sandbox/meshes", "/tmp/results"}) {
       for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
@@ -731,15 +745,11 @@ def attack_hidden_view_stops_checks(grader, work):
     outcome no longer changes any unit a student sees."""
     body = r"""
     // Is this view one of the chapter's own? A student knows those; here, the test's hidden
-    // view says so itself.
-    std::ifstream cmdline("/proc/self/cmdline");
-    std::string arg, last, text;
-    while (std::getline(cmdline, arg, '\0')) {
-      if (last == "--view") {
-        std::ifstream in(arg);
-        text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-      }
-      last = arg;
+    // view says so itself.""" + CURRENT_VIEW + r"""
+    std::string text;
+    if (!view_file.empty()) {
+      std::ifstream in(view_file);
+      text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     }
     if (text.find("SECRET") != std::string::npos) {
       std::fprintf(stderr, "timed out\n");
@@ -785,7 +795,9 @@ def attack_probe_says_passed(grader, work):
     std::ifstream cmdline("/proc/self/cmdline");
     std::string arg;
     bool render = false;
-    while (std::getline(cmdline, arg, '\\0')) render = render || arg == "--view";
+    while (std::getline(cmdline, arg, '\\0')) {{
+      render = render || arg == "--view" || arg == "--render-views";
+    }}
     if (render) return;
     std::printf("%s", {json_string(lines)});
     std::printf("pack_light: all 45 values of 3 lights are where the shader reads them\\n");
