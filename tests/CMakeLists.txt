@@ -70,13 +70,20 @@ foreach(chapter IN LISTS chapters)
                    -DOUT=${TEST_OUTPUT}/smoke/${chapter}.pfm -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_render.cmake)
   set_tests_properties(smoke/${chapter} PROPERTIES LABELS "${chapter};smoke")
   # The window path under Xvfb: a few frames, the later ones shown from the scene's image
-  # (common/app/window_scene.hpp), must show right of the sidebar what --render draws.
+  # (common/app/window_scene.hpp), must show right of the sidebar what --render draws. Each
+  # starts an X server and a window (about 11 s at load 11): the fast loop keeps the first two
+  # chapters (a plain view, a split one), the others run with the slow preset (label stress).
   if(XVFB_RUN)
     add_test(NAME window/${chapter}
              COMMAND ${CMAKE_COMMAND} -DXVFB_RUN=${XVFB_RUN} -DEXE=$<TARGET_FILE:${chapter}>
                      -DIMAGE_CHECK=$<TARGET_FILE:image_check> -DOUT=${TEST_OUTPUT}/window/${chapter}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/window_test.cmake)
-    set_tests_properties(window/${chapter} PROPERTIES LABELS "${chapter};window")
+    list(FIND chapters ${chapter} position)
+    set(window_labels "${chapter};window")
+    if(position GREATER 1)
+      list(APPEND window_labels stress)
+    endif()
+    set_tests_properties(window/${chapter} PROPERTIES LABELS "${window_labels}")
   endif()
   # Views named edge_cases*.json hold the inputs where the formulas are undefined unless guarded
   # (shininess 0, a light on the surface, range 0, ...): their float renders must be finite too.
