@@ -183,8 +183,8 @@ class Redirect {
 };
 
 // --render-views: every view of the list in one context. Each view gets a pipeline and a lesson
-// of its own, as a run of its own would (a lesson's setup() is written to run once: 02's appends
-// its meshes), and the shader library passes from one to the next, so a program that several
+// of its own, as a run of its own would (a lesson's setup() is written to run once: one may
+// append its meshes to what it holds), and the shader library passes from one to the next, so a program that several
 // views use is compiled once. Each view fails alone, with the message and exit code a run of its
 // own would have given (--view V --render OUT), in its log and status file. Returns 0 when every
 // view rendered.
