@@ -18,6 +18,14 @@
 # - LLVM's linker, lld, where it is installed (tools/install_packages.sh installs it): it links a
 #   chapter in 0.24 s where GNU ld takes 1.23 s (bin/10_light_culling), over some 40 programs.
 #
+# - Programs that run other programs (the grader, the test and bench drivers: every target
+#   whose own files all live in grader/, tests/ or bench/) are compiled at -O1 instead of -O2:
+#   their time goes to the chapter programs and the GL driver they start, and their units are
+#   the largest of the build (nlohmann/json and doctest templates). The grader's first unity
+#   batch: 31 s at -O2, 21 s at -O1 (GCC 12). What is measured or felt stays at -O2: the
+#   chapters (their lesson code is what the bench times), the framework and the reference
+#   renderer. shadelab_speed_up_targets() applies it too.
+#
 # Fresh clone, `time ./shadelab build`: 236 s before, 94 s with all three (and the slow
 # header-only libraries compiled once, CONTRIBUTING.md "Build time"). They change how the code
 # is built, never what it computes: the test suite passes either way.
@@ -69,12 +77,16 @@ function(shadelab_speed_up_targets dir)
       continue()
     endif()
     set(own_units 0)
+    set(own_sources_drive TRUE)
     foreach(source IN LISTS sources)
       if(NOT source MATCHES "[.]cpp$")
         continue()
       endif()
       if(NOT IS_ABSOLUTE ${source})
         set(source ${dir}/${source})
+      endif()
+      if(NOT source MATCHES "^${PROJECT_SOURCE_DIR}/(grader|tests|bench)/")
+        set(own_sources_drive FALSE)
       endif()
       get_source_file_property(options ${source} DIRECTORY ${dir} COMPILE_OPTIONS)
       if(options MATCHES "-O0")
@@ -86,6 +98,11 @@ function(shadelab_speed_up_targets dir)
     endforeach()
     if(SHADELAB_PCH)
       target_precompile_headers(${target} REUSE_FROM shadelab_precompiled)
+    endif()
+    if(own_units GREATER 0 AND own_sources_drive)
+      # Later on the command line than the configuration's -O2, so it wins; the same
+      # precompiled header serves both (GCC checks the macros -O defines, which are the same).
+      target_compile_options(${target} PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O1>)
     endif()
     if(SHADELAB_UNITY AND own_units GREATER 3)
       set_target_properties(${target} PROPERTIES UNITY_BUILD ON

@@ -21,7 +21,7 @@ get_property(chapters GLOBAL PROPERTY SHADELAB_CHAPTERS)
 find_program(XVFB_RUN xvfb-run)
 
 # --- unit tests ----------------------------------------------------------------------------
-include(doctest)
+include(DoctestCases)
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(unit_tests ${unit_sources})
 set(lesson_libraries)
@@ -38,7 +38,7 @@ target_compile_definitions(unit_tests PRIVATE
 add_library(doctest_main STATIC unit_main/doctest_main.cpp)
 target_link_libraries(doctest_main PUBLIC doctest::doctest)
 # Each TEST_SUITE name (a chapter's name, or "framework") becomes a CTest label.
-doctest_discover_tests(unit_tests ADD_LABELS 1 PROPERTIES LABELS "unit")
+shadelab_doctest_cases(unit_tests LABELS unit)
 # Chapter 12's energy figures as JSON, for the book's {{computed energy_figures KEY}} (the same
 # sweep that unit/energy_test.cpp checks, from energy_sweep.hpp): the page computes, not copies.
 add_executable(energy_figures energy_figures.cpp)
@@ -215,7 +215,7 @@ target_link_libraries(reference_stress PRIVATE doctest_main shadelab_reference s
 # It runs chapter programs by name from the build's bin/ (every chapter's program is built there).
 target_compile_definitions(reference_stress PRIVATE
   SHADELAB_BIN_DIR="${CMAKE_BINARY_DIR}/bin" SHADELAB_STRESS_OUT="${TEST_OUTPUT}/stress")
-doctest_discover_tests(reference_stress ADD_LABELS 1 PROPERTIES LABELS "stress;reference")
+shadelab_doctest_cases(reference_stress LABELS stress reference)
 
 # --- the framework's layers include one way only (common/CMakeLists.txt) ------------------------
 add_test(NAME framework/layers

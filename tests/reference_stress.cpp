@@ -137,7 +137,11 @@ TEST_SUITE("stress") {
     check({"range_1e7", kLights, scene(1, 0, "1", huge), 8});
   }
   TEST_CASE("shininess 0 and 1e4; spot falloff 0 and 1e4") {
-    check({"shininess_0", kLights, scene(1, 0, "1", "", 0), 8});
+    // Exponent 0 makes the highlight a step: the whole radiance wherever N.L passes the gate
+    // (kGateCosine, 1e-4), none below. Along a terminator float and double fall on either side
+    // of it at a pixel or two: measured max 103 (one light's 0.40 at two pixels), rmse 2.27.
+    // The rest matches as in the cases beside it, which the rmse bound holds.
+    check({"shininess_0", kLights, scene(1, 0, "1", "", 0), 110, 3});
     // Measured 5 (p99 1): the highlight of exponent 1e4 covers a few pixels, all others match.
     check({"shininess_1e4", kLights, scene(1, 0, "1", "", 1e4), 8});
     check({"falloff_0", kLights, scene(1, 0, "1", "", 32, 0), 8});

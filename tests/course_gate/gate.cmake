@@ -80,6 +80,9 @@ foreach(chapter IN LISTS SHADELAB_GATE_CHAPTERS)
                             --list-test-cases
                     OUTPUT_VARIABLE listing RESULT_VARIABLE listed)
     if(listed EQUAL 0)
+      # A case's name may hold a semicolon (cmake/DoctestCasesAdd.cmake adds it whole): it is
+      # a token while the names are a list, and a semicolon again when its test is disabled.
+      string(REPLACE ";" "<semicolon>" listing "${listing}")
       string(REPLACE "\n" ";" listing "${listing}")
       foreach(line IN LISTS listing)
         if(line STREQUAL "" OR line MATCHES "^===+$" OR line MATCHES "^\\[doctest\\] ")
@@ -94,6 +97,7 @@ foreach(chapter IN LISTS SHADELAB_GATE_CHAPTERS)
     continue()
   endif()
   foreach(test IN LISTS held)
+    string(REPLACE "<semicolon>" ";" test "${test}")
     set_tests_properties("${test}" PROPERTIES DISABLED TRUE)
   endforeach()
   foreach(needed IN LISTS waits)

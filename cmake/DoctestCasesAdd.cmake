@@ -1,0 +1,43 @@
+# Run by CTest (cmake/DoctestCases.cmake wrote the include that sets `exe` and `labels`): lists
+# the program's doctest cases as XML and adds a test per case. A program not built yet is one
+# failing test that says so, not a list that is silently short.
+get_filename_component(name ${exe} NAME)
+if(NOT EXISTS ${exe})
+  add_test(${name}_not_built ${CMAKE_COMMAND} -E echo "${exe} is not built: build first")
+  set_tests_properties(${name}_not_built PROPERTIES WILL_FAIL TRUE LABELS "${labels}")
+  return()
+endif()
+execute_process(COMMAND ${exe} --list-test-cases --reporters=xml
+                OUTPUT_VARIABLE xml RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  add_test(${name}_lists_no_cases ${CMAKE_COMMAND} -E echo "${exe} --list-test-cases failed")
+  set_tests_properties(${name}_lists_no_cases PROPERTIES WILL_FAIL TRUE LABELS "${labels}")
+  return()
+endif()
+# A case's name may hold a semicolon, CMake's list separator: it travels as a token meanwhile
+# (doctest_discover_tests split such a case into two tests that matched nothing).
+string(REPLACE ";" "<semicolon>" xml "${xml}")
+string(REGEX MATCHALL "<TestCase name=\"[^\"]*\"( testsuite=\"[^\"]*\")?" cases "${xml}")
+foreach(case IN LISTS cases)
+  string(REGEX REPLACE "^<TestCase name=\"([^\"]*)\".*$" "\\1" case_name "${case}")
+  set(suite "")
+  if(case MATCHES " testsuite=\"([^\"]*)\"$")
+    set(suite "${CMAKE_MATCH_1}")
+  endif()
+  string(REPLACE "<semicolon>" ";" case_name "${case_name}")
+  foreach(field case_name suite)
+    string(REPLACE "&quot;" "\"" ${field} "${${field}}")
+    string(REPLACE "&apos;" "'" ${field} "${${field}}")
+    string(REPLACE "&lt;" "<" ${field} "${${field}}")
+    string(REPLACE "&gt;" ">" ${field} "${${field}}")
+    string(REPLACE "&amp;" "&" ${field} "${${field}}")
+  endforeach()
+  # doctest's filters split at commas and match * and ? as wildcards: escape them.
+  string(REGEX REPLACE "([,*?\\\\])" "\\\\\\1" filter "${case_name}")
+  add_test("${case_name}" ${exe} "--test-case=${filter}")
+  set(case_labels ${labels})
+  if(NOT suite STREQUAL "")
+    list(APPEND case_labels ${suite})
+  endif()
+  set_tests_properties("${case_name}" PROPERTIES LABELS "${case_labels}")
+endforeach()
