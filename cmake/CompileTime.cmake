@@ -23,8 +23,9 @@
 #   their time goes to the chapter programs and the GL driver they start, and their units are
 #   the largest of the build (nlohmann/json and doctest templates). The grader's first unity
 #   batch: 31 s at -O2, 21 s at -O1 (GCC 12). What is measured or felt stays at -O2: the
-#   chapters (their lesson code is what the bench times), the framework and the reference
-#   renderer. shadelab_speed_up_targets() applies it too.
+#   chapters (their lesson code is what the bench times), a chapter's bench.cpp (03's times the
+#   inline glm::mat3(model) beside the lesson's forms), the framework and the reference renderer.
+#   shadelab_speed_up_targets() applies it too.
 #
 # Fresh clone, `time ./shadelab build`: 236 s before, 94 s with all three (and the slow
 # header-only libraries compiled once, CONTRIBUTING.md "Build time"). They change how the code
