@@ -17,9 +17,11 @@ BUILD_PACKAGES="cmake ninja-build g++ lld pkg-config python3 python3-glad libglf
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libtinyobjloader-dev doctest-dev
   libstb-dev libimgui-dev nlohmann-json3-dev libcli11-dev xvfb xauth bubblewrap
   python3-jsonschema"
-# Models for the tests, not the build: the OBJ files (with .mtl files and textures) that
-# tests/obj_corpus_check.py renders in chapters 02, 11 and 12.
-TEST_PACKAGES="assimp-testmodels"
+# For the tests, not the build: the OBJ files (with .mtl files and textures) that
+# tests/obj_corpus_check.py renders in chapters 02, 11 and 12, and Xlib's headers for
+# tests/xdnd_drop.c, which drops a file onto a window (window/drop; only a recommendation of
+# libglfw3-dev, so named here: without it the test would not be declared).
+TEST_PACKAGES="assimp-testmodels libx11-dev"
 BOOK_PACKAGES="pandoc nodejs libjs-katex"
 BROWSER_PACKAGES="chromium"
 CLANG_PACKAGES="clang"
