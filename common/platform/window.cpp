@@ -68,6 +68,9 @@ Window::Window(int width, int height, const std::string& title) {
   }
   glfwMakeContextCurrent(window_);
   glfwSwapInterval(1);
+  // A key pressed and released between two polls still reads as pressed once: a frame of a
+  // slow scene lasts longer than a quick tap, which key_pressed() would otherwise miss.
+  glfwSetInputMode(window_, GLFW_STICKY_KEYS, GLFW_TRUE);
   load_gl_functions(glfwGetProcAddress, "window");
 
   IMGUI_CHECKVERSION();
