@@ -93,15 +93,19 @@ function(shadelab_add_chapter)
                                 SKIP_UNITY_BUILD_INCLUSION ON)
   endif()
 
-  # A chapter with bench suites declares them in its folder, bench.cpp (bench/suite.hpp):
-  # compiled into the object library NN_name_bench with the chapter's name, under which its
-  # SHADELAB_BENCH_SUITE registers them. shadelab_bench links every such library's objects
-  # (bench/CMakeLists.txt): a static archive would leave out the objects nothing calls by name.
-  # One file, its code in an anonymous namespace: a copied chapter's links beside the original.
+  # A chapter with bench suites declares them in its folder, bench.cpp (bench/suite.hpp), with
+  # any bench_*.cpp beside it: compiled into the object library NN_name_bench with the chapter's
+  # name, under which its SHADELAB_BENCH_SUITE registers them. shadelab_bench links every such
+  # library's objects (bench/CMakeLists.txt): a static archive would leave out the objects
+  # nothing calls by name. Their code lives in an anonymous namespace, or, shared between the
+  # files, in SHADELAB_BENCH_NAMESPACE (bench_NN_name): a copied chapter's links beside the
+  # original.
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench.cpp)
-    add_library(${name}_bench OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/bench.cpp)
+    file(GLOB bench_parts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+    add_library(${name}_bench OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/bench.cpp ${bench_parts})
     target_include_directories(${name}_bench PRIVATE ${SHADELAB_CHAPTERS_DIR})
-    target_compile_definitions(${name}_bench PRIVATE SHADELAB_CHAPTER_NAME="${name}")
+    target_compile_definitions(${name}_bench PRIVATE SHADELAB_CHAPTER_NAME="${name}"
+                                                     SHADELAB_BENCH_NAMESPACE=bench_${name})
     target_link_libraries(${name}_bench PUBLIC ${uses} shadelab_reference
                                         PRIVATE shadelab_warnings)
     set_property(GLOBAL APPEND PROPERTY SHADELAB_BENCH_SUITES ${name}_bench)
