@@ -124,6 +124,9 @@ function(shadelab_add_chapter)
     list(APPEND exported ${name}_${stem}_objects)
     shadelab_probe_executable(${name}_${stem} ${CMAKE_CURRENT_SOURCE_DIR}/${probe}
                               $<TARGET_OBJECTS:${name}_${stem}_objects> ${uses})
+    # Building the chapter builds its probes: grading it runs the solution's and links the
+    # student's from the probe's objects (`./shadelab grade NN` builds only the chapters).
+    add_dependencies(${name} ${name}_${stem})
   endforeach()
 
   if(ARG_EXERCISE)
