@@ -106,6 +106,11 @@ function(shadelab_add_chapter)
     target_include_directories(${name}_bench PRIVATE ${SHADELAB_CHAPTERS_DIR})
     target_compile_definitions(${name}_bench PRIVATE SHADELAB_CHAPTER_NAME="${name}"
                                                      SHADELAB_BENCH_NAMESPACE=bench_${name})
+    # Compiled as one unit (cmake/CompileTime.cmake): each file builds view JSON, and
+    # nlohmann/json's templates cost each unit that instantiates them seconds.
+    if(SHADELAB_UNITY)
+      set_target_properties(${name}_bench PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+    endif()
     target_link_libraries(${name}_bench PUBLIC ${uses} shadelab_reference
                                         PRIVATE shadelab_warnings)
     set_property(GLOBAL APPEND PROPERTY SHADELAB_BENCH_SUITES ${name}_bench)

@@ -18,14 +18,17 @@
 # - LLVM's linker, lld, where it is installed (tools/install_packages.sh installs it): it links a
 #   chapter in 0.24 s where GNU ld takes 1.23 s (bin/10_light_culling), over some 40 programs.
 #
-# - Programs that run other programs (the grader, the test and bench drivers: every target
-#   whose own files all live in grader/, tests/ or bench/) are compiled at -O1 instead of -O2:
-#   their time goes to the chapter programs and the GL driver they start, and their units are
-#   the largest of the build (nlohmann/json and doctest templates). The grader's first unity
-#   batch: 31 s at -O2, 21 s at -O1 (GCC 12). What is measured or felt stays at -O2: the
-#   chapters (their lesson code is what the bench times), a chapter's bench.cpp (03's times the
-#   inline glm::mat3(model) beside the lesson's forms), the framework and the reference renderer.
-#   shadelab_speed_up_targets() applies it too.
+# - Code whose time goes to other code is compiled at -O1 instead of -O2: the grader and the
+#   test and bench drivers, whose time is the programs they start, and the framework, whose
+#   work per frame is a few uniforms and a draw call for each object (the pixels are the GL
+#   driver's) and whose image files and comparisons are a few hundred thousand pixels. Every
+#   target whose own files all live in grader/, tests/, bench/ or common/. Their units are the
+#   largest of the build (nlohmann/json, doctest, stb_image): the grader's first unity batch
+#   compiles in 21 s at -O1 against 31 s at -O2, the framework's first in 8.5 s against 11.2
+#   (GCC 12). What is measured stays at -O2: the chapters' programs and lesson libraries (the
+#   code a bench row times), a chapter's bench files (03's times the inline glm::mat3(model)
+#   beside the lesson's forms) and the reference renderer, which renders every reference view
+#   in double precision. shadelab_speed_up_targets() applies it.
 #
 # Fresh clone, `time ./shadelab build`: 236 s before, 94 s with all three (and the slow
 # header-only libraries compiled once, CONTRIBUTING.md "Build time"). They change how the code
@@ -86,7 +89,7 @@ function(shadelab_speed_up_targets dir)
       if(NOT IS_ABSOLUTE ${source})
         set(source ${dir}/${source})
       endif()
-      if(NOT source MATCHES "^${PROJECT_SOURCE_DIR}/(grader|tests|bench)/")
+      if(NOT source MATCHES "^${PROJECT_SOURCE_DIR}/(grader|tests|bench|common)/")
         set(own_sources_drive FALSE)
       endif()
       get_source_file_property(options ${source} DIRECTORY ${dir} COMPILE_OPTIONS)

@@ -37,6 +37,8 @@ target_compile_definitions(unit_tests PRIVATE
   SHADELAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_library(doctest_main STATIC unit_main/doctest_main.cpp)
 target_link_libraries(doctest_main PUBLIC doctest::doctest)
+# doctest's runner: templates that take seconds to optimise, for a loop over the cases.
+shadelab_compile_unoptimised(unit_main/doctest_main.cpp)
 # Each TEST_SUITE name (a chapter's name, or "framework") becomes a CTest label.
 shadelab_doctest_cases(unit_tests LABELS unit)
 # Chapter 12's energy figures as JSON, for the book's {{computed energy_figures KEY}} (the same
