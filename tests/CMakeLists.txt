@@ -131,7 +131,10 @@ if(XVFB_RUN AND X11_FOUND AND TARGET 11_textures_and_gamma)
                    ${SHADELAB_GLAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/window_drop_check.py
                    --exe $<TARGET_FILE:11_textures_and_gamma> --dropper $<TARGET_FILE:xdnd_drop>
                    --out ${TEST_OUTPUT}/window/drop)
-  set_tests_properties(window/drop PROPERTIES LABELS "11_textures_and_gamma;window" TIMEOUT 120)
+  # An X server, a window and a model loaded in it: 7 s, the longest test of the fast loop,
+  # which runs window/01 and window/02 for the window path; the slow preset runs this one.
+  set_tests_properties(window/drop PROPERTIES LABELS "11_textures_and_gamma;window;stress"
+                                              TIMEOUT 120)
 endif()
 
 # --- one-step-wrong shaders must fail the comparison ---------------------------------------------
@@ -244,7 +247,9 @@ set_tests_properties(extension/copied_chapter PROPERTIES LABELS "extension" TIME
 add_test(NAME framework/undeclared_equations
          COMMAND ${SHADELAB_GLAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/new_chapter_check.py undeclared
                  --source-root ${PROJECT_SOURCE_DIR})
-set_tests_properties(framework/undeclared_equations PROPERTIES LABELS "framework")
+# It copies the tree and configures the copy (5 s): with the copied chapter, in the extension
+# preset.
+set_tests_properties(framework/undeclared_equations PROPERTIES LABELS "framework;extension")
 
 # --- no file knows a later chapter: chapter NN's files name no chapter after NN, the framework's
 # none (issue 21); the self-test plants mentions to show that the check finds them -------------
