@@ -8,11 +8,9 @@
 //                reaches 0, leaving out lights whose contribution stays below an epsilon (an
 //                approximation whose error the bench measures).
 // Both suites' rows belong to chapters 07 and 08 too, whose attenuation and spots they light with.
-#include <glm/geometric.hpp>
+#include <glm/vec4.hpp>
 #include <nlohmann/json.hpp>
 
-#include <cmath>
-#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -21,12 +19,8 @@
 #include <optional>
 #include <sstream>
 #include <string>
-#include <utility>
 #include <vector>
 
-#include "04_ambient/light_uniforms.hpp"
-#include "07_attenuation/attenuation.hpp"
-#include "08_point_and_spot_lights/spot.hpp"
 #include "10_light_culling/bench_lists.hpp"
 #include "10_light_culling/bench_scenes.hpp"
 #include "10_light_culling/light_culling.hpp"
