@@ -119,22 +119,28 @@ foreach(chapter IN LISTS chapters)
 endforeach()
 
 # A model dropped onto the window for real (label window): tests/xdnd_drop.c, an X client built
-# only for this test, speaks the XDND protocol to chapter 11's GLFW window under Xvfb, as a file
-# manager would; the program must load the model as one object per material.
+# only for this test, speaks the XDND protocol to a chapter's GLFW window under Xvfb, as a file
+# manager would; the program must load the model as one object per material, and live on. The
+# first chapter and the last: a lesson's setup() runs again on a drop (chapter 01's appends the
+# meshes it builds), and the last chapter reads the most of a material. An X server, a window
+# and a model loaded in it take 7 s each: the slow preset (label stress) runs them, the fast
+# loop window/01 and window/02 for the window path.
 find_package(X11)
-if(XVFB_RUN AND X11_FOUND AND TARGET 11_textures_and_gamma)
+if(XVFB_RUN AND X11_FOUND)
   add_executable(xdnd_drop xdnd_drop.c)
   target_link_libraries(xdnd_drop PRIVATE X11::X11)
   target_compile_definitions(xdnd_drop PRIVATE _POSIX_C_SOURCE=200809L)
-  add_test(NAME window/drop
-           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1600x24"
-                   ${SHADELAB_GLAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/window_drop_check.py
-                   --exe $<TARGET_FILE:11_textures_and_gamma> --dropper $<TARGET_FILE:xdnd_drop>
-                   --out ${TEST_OUTPUT}/window/drop)
-  # An X server, a window and a model loaded in it: 7 s, the longest test of the fast loop,
-  # which runs window/01 and window/02 for the window path; the slow preset runs this one.
-  set_tests_properties(window/drop PROPERTIES LABELS "11_textures_and_gamma;window;stress"
-                                              TIMEOUT 120)
+  list(GET chapters 0 first_chapter)
+  list(GET chapters -1 last_chapter)
+  foreach(chapter IN LISTS first_chapter last_chapter)
+    add_test(NAME window/drop/${chapter}
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1600x24"
+                     ${SHADELAB_GLAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/window_drop_check.py
+                     --exe $<TARGET_FILE:${chapter}> --dropper $<TARGET_FILE:xdnd_drop>
+                     --out ${TEST_OUTPUT}/window/drop/${chapter})
+    set_tests_properties(window/drop/${chapter} PROPERTIES LABELS "${chapter};window;stress"
+                                                           TIMEOUT 120)
+  endforeach()
 endif()
 
 # --- one-step-wrong shaders must fail the comparison ---------------------------------------------

@@ -110,6 +110,10 @@ def main():
         expected = f"loaded {model / 'pair.obj'} (3 objects)"
         if expected not in text:
             failures.append(f"the program did not print '{expected}'")
+        # Still running: a lesson set up a second time once drew the new objects with the old
+        # meshes (chapter 02's appended them) and crashed on the first frame after the drop.
+        if program.poll() is not None:
+            failures.append(f"the program ended after the drop (exit code {program.returncode})")
     finally:
         program.send_signal(signal.SIGTERM)
         try:

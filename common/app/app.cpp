@@ -444,7 +444,10 @@ int run(std::unique_ptr<Lesson> lesson, const ChapterInfo& chapter, int argc, ch
   if (!settings.render_views.empty()) {
     return render_view_list(std::make_unique<Pipeline>(std::move(lesson), chapter), settings);
   }
-  Pipeline pipeline(std::move(lesson), chapter);
+  // A chapter program's lesson is its registered one: a model dropped onto the window gets
+  // another (Pipeline::setup).
+  Pipeline pipeline(std::move(lesson), chapter,
+                    [name = chapter.name] { return make_registered_lesson(name); });
   if (settings.describe) {
     std::cout << describe_chapter({chapter.name, chapter.directory, pipeline.schema()}) << "\n";
     return kExitSuccess;

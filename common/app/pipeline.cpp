@@ -56,10 +56,12 @@ std::string draw_frame(Lesson& lesson, const Scene& scene, const Camera& camera,
 }  // namespace
 
 Pipeline::Pipeline(const std::string& chapter)
-    : Pipeline(make_registered_lesson(chapter), registered_chapter(chapter)) {}
+    : Pipeline(make_registered_lesson(chapter), registered_chapter(chapter),
+               [chapter] { return make_registered_lesson(chapter); }) {}
 
-Pipeline::Pipeline(std::unique_ptr<Lesson> lesson, const ChapterInfo& chapter)
-    : chapter_(chapter), lesson_(std::move(lesson)) {
+Pipeline::Pipeline(std::unique_ptr<Lesson> lesson, const ChapterInfo& chapter,
+                   std::function<std::unique_ptr<Lesson>()> renew)
+    : chapter_(chapter), lesson_(std::move(lesson)), renew_(std::move(renew)) {
   lesson_->declare(schema_.options);
   lesson_->declare_object(schema_.object);
   lesson_->declare_light(schema_.light);
@@ -78,7 +80,15 @@ void Pipeline::setup(View view, const std::filesystem::path& shader_dir) {
     // them names LIGHT_PARAMETERS among its members.
     shaders_->define("LIGHT_PARAMETERS " + glsl_fields(schema_.light));
   }
+  if (set_up_ && renew_) {
+    lesson_ = renew_();
+    ViewSchema same;  // declared as the first lesson did: schema_ stays what the view was read by
+    lesson_->declare(same.options);
+    lesson_->declare_object(same.object);
+    lesson_->declare_light(same.light);
+  }
   lesson_->setup(*shaders_, scene_);
+  set_up_ = true;
 }
 
 void Pipeline::pass_shaders_to(Pipeline& next) {

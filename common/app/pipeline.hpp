@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -19,8 +20,9 @@ class Pipeline {
   // The registered chapter's lesson; throws Error when it was not linked in.
   explicit Pipeline(const std::string& chapter);
   // A lesson written outside the chapters (the benchmark's own variants), with the shader folders
-  // of `chapter`.
-  Pipeline(std::unique_ptr<Lesson> lesson, const ChapterInfo& chapter);
+  // of `chapter`; `renew` makes another of it for a later setup() (see there), when there is one.
+  Pipeline(std::unique_ptr<Lesson> lesson, const ChapterInfo& chapter,
+           std::function<std::unique_ptr<Lesson>()> renew = {});
 
   // What the lesson declared: its options and its objects' and lights' parameters.
   [[nodiscard]] const ViewSchema& schema() const { return schema_; }
@@ -28,7 +30,9 @@ class Pipeline {
   // Loads the scene (meshes, model matrices) and calls the lesson's setup() with a current
   // context. `shader_dir`, when not empty, replaces the chapter's shader files (an exercise's).
   // The shader library, and so every program it compiled, is kept from the last setup() with
-  // the same `shader_dir` (a model dropped onto the window), or from pass_shaders_to().
+  // the same `shader_dir` (a model dropped onto the window), or from pass_shaders_to(). A lesson
+  // expects one setup() (chapter 02's appends the meshes it builds): set up again, the pipeline
+  // starts from a new lesson, the registry's or renew's; a lesson without either is set up once.
   void setup(View view, const std::filesystem::path& shader_dir = {});
   // Hands the shader library and every program it compiled to `next`, a pipeline of the same
   // chapter in the same context, for its setup() with the same folder: the views of one
@@ -49,6 +53,8 @@ class Pipeline {
  private:
   ChapterInfo chapter_;
   std::unique_ptr<Lesson> lesson_;
+  std::function<std::unique_ptr<Lesson>()> renew_;  // another lesson_, for a later setup()
+  bool set_up_ = false;
   ViewSchema schema_;
   Scene scene_;
   mutable std::string frame_note_;  // set by render(), which is otherwise const
