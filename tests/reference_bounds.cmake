@@ -3,12 +3,14 @@
 # reference covers (see reference/error_metrics.hpp). Each chapter declares its bounds in its
 # chapter.json ("reference": "bounds" for every view, "views" for a view of its own, "excluded"
 # for a view with no exact answer, each with why); the measurements are in tests/README.md.
+# A chapter's reference_views/ holds views for this test alone (no golden, not graded): what no
+# view of its own shows, such as chapter 12's maps from image files.
 # The values come from chapters/chapter_declaration.py (cmake/ChapterDeclarations.cmake): a
 # chapter without bounds is a configure error there, never another's bounds.
 foreach(chapter IN LISTS chapters)
   set(dir ${SHADELAB_CHAPTERS_DIR}/${chapter})
   set(declared SHADELAB_DECLARED_${chapter})
-  file(GLOB views CONFIGURE_DEPENDS ${dir}/views/*.json)
+  file(GLOB views CONFIGURE_DEPENDS ${dir}/views/*.json ${dir}/reference_views/*.json)
   foreach(view IN LISTS views)
     get_filename_component(name ${view} NAME_WE)
     if(name IN_LIST ${declared}_REFERENCE_EXCLUDED)
@@ -29,21 +31,3 @@ foreach(chapter IN LISTS chapters)
     set_tests_properties(reference/${chapter}/${name} PROPERTIES LABELS "${chapter};reference")
   endforeach()
 endforeach()
-
-# Chapter 12's maps from image files, which no view of its own names: an albedo photo (sRGB) and
-# a roughness map (linear) on a floor, held to the chapter's bounds. The reference samples both
-# files (12's reference_model.cpp); with either map left out of it, this fails (measured: the
-# roughness map ignored, 8-bit max 70 p99 66; the albedo, max 135 p99 127; with both, max 2 p99 1).
-if(TARGET 12_cook_torrance)
-  set(bounds ${SHADELAB_DECLARED_12_cook_torrance_BOUNDS})
-  list(GET bounds 0 max_bound)
-  list(GET bounds 1 p99_bound)
-  add_test(NAME reference/12_cook_torrance/file_maps
-           COMMAND reference_check --exe $<TARGET_FILE:12_cook_torrance>
-                   --view ${CMAKE_CURRENT_SOURCE_DIR}/data/12_file_maps/file_maps.json
-                   --size 128x128 --max-8bit ${max_bound} --p99-8bit ${p99_bound}
-                   --render ${TEST_OUTPUT}/reference/12_cook_torrance/file_maps.pfm
-                   --error ${TEST_OUTPUT}/reference/12_cook_torrance/file_maps_error.png)
-  set_tests_properties(reference/12_cook_torrance/file_maps PROPERTIES
-                       LABELS "12_cook_torrance;reference")
-endif()

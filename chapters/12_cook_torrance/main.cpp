@@ -9,7 +9,7 @@
 
 #include "04_ambient/light_uniforms.hpp"
 #include "08_point_and_spot_lights/spot.hpp"
-#include "12_cook_torrance/material_maps.hpp"
+#include "material_maps.hpp"
 #include "common/app/lesson.hpp"
 #include "common/gpu/texture.hpp"
 

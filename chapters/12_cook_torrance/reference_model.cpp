@@ -16,7 +16,7 @@
 #include <optional>
 
 #include "08_point_and_spot_lights/reference_model.hpp"
-#include "12_cook_torrance/material_maps.hpp"
+#include "material_maps.hpp"
 #include "reference/microfacet.hpp"
 #include "reference/texture_sampling.hpp"
 
