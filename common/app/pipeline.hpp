@@ -31,7 +31,7 @@ class Pipeline {
   // context. `shader_dir`, when not empty, replaces the chapter's shader files (an exercise's).
   // The shader library, and so every program it compiled, is kept from the last setup() with
   // the same `shader_dir` (a model dropped onto the window), or from pass_shaders_to(). A lesson
-  // expects one setup() (chapter 02's appends the meshes it builds): set up again, the pipeline
+  // expects one setup() (one may append the meshes it builds): set up again, the pipeline
   // starts from a new lesson, the registry's or renew's; a lesson without either is set up once.
   void setup(View view, const std::filesystem::path& shader_dir = {});
   // Hands the shader library and every program it compiled to `next`, a pipeline of the same
