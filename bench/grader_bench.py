@@ -43,6 +43,8 @@ import tempfile
 import time
 from pathlib import Path
 
+import grader_timing  # beside this file: python3 puts bench/ on the path
+
 ROOT = Path(__file__).resolve().parents[1]
 CHAPTERS = ROOT / "chapters"
 COLUMNS = ["suite", "variant", "chapter", "segments", "lights", "width", "height", "frames",
@@ -59,14 +61,8 @@ def exercise_chapters():
     return sorted(p.name for p in CHAPTERS.iterdir() if (p / "exercise").is_dir())
 
 
-def hand_in(folder, chapters):
-    """A correct submission of `chapters`: the chapters' own files, laid out as NN_name/FILE."""
-    for chapter in chapters:
-        (folder / chapter).mkdir(parents=True, exist_ok=True)
-        for f in (CHAPTERS / chapter / "exercise").iterdir():
-            if f.is_file() and f.name != "README.md":
-                shutil.copy(CHAPTERS / chapter / f.name, folder / chapter / f.name)
-    return folder
+# A correct submission of `chapters`: the chapters' own files, laid out as NN_name/FILE.
+hand_in = grader_timing.solutions
 
 
 def cpu_model():

@@ -69,6 +69,15 @@ def shot(dropper, out, name):
     return width, height, rgb
 
 
+def stop(program):
+    """Ends a chapter's window as a user closing it would, then for certain."""
+    program.send_signal(signal.SIGTERM)
+    try:
+        program.wait(timeout=10)
+    except subprocess.TimeoutExpired:
+        program.kill()
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--exe", required=True)
@@ -115,11 +124,7 @@ def main():
         if program.poll() is not None:
             failures.append(f"the program ended after the drop (exit code {program.returncode})")
     finally:
-        program.send_signal(signal.SIGTERM)
-        try:
-            program.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            program.kill()
+        stop(program)
         log.close()
     # The same chapter without the drop, for the comparison.
     before_log = (out / "before.log").open("w")
@@ -129,11 +134,7 @@ def main():
         time.sleep(3.0)
         _, _, before = shot(args.dropper, out, "before_drop")
     finally:
-        program.send_signal(signal.SIGTERM)
-        try:
-            program.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            program.kill()
+        stop(program)
         before_log.close()
     changed = sum(1 for i in range(0, len(after), 3 * 7) if after[i:i + 3] != before[i:i + 3])
     print(f"{changed} of {len(after) // 21} sampled pixels differ after the drop "
